@@ -1,0 +1,46 @@
+# spikevla: `make setup` (venv + install), `make demo` (main job, embedded default), `make test` (what CI runs).
+PYTHON ?= python3
+VENV ?= .venv
+BIN := $(VENV)/bin
+# CPU wheel pinned so a CPU-only machine never pulls a multi-GB CUDA build; a GPU box may set
+# TORCH_SPEC (e.g. TORCH_SPEC="torch==2.13.0") and PIP_TORCH_FLAGS (e.g. an --index-url of its choice).
+TORCH_SPEC ?= torch==2.13.0
+PIP_TORCH_FLAGS ?=
+MENAGERIE_ROOT ?= $(abspath ../shared/menagerie)
+MUJOCO_GL ?= osmesa
+export MENAGERIE_ROOT MUJOCO_GL
+
+.PHONY: setup system-deps demo test test-slow test-all lint format clean
+
+setup: system-deps
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install --quiet --upgrade pip
+	$(BIN)/pip install --quiet $(PIP_TORCH_FLAGS) "$(TORCH_SPEC)"
+	$(BIN)/pip install --quiet -e ".[dev,launchers]"
+	$(BIN)/spikevla --help > /dev/null
+
+system-deps:
+	bash scripts/install_system_deps.sh
+
+demo:
+	$(BIN)/spikevla convert
+
+test:
+	$(BIN)/pytest -m "not slow" -q
+
+test-slow:
+	$(BIN)/pytest -m slow -q
+
+test-all:
+	$(BIN)/pytest -q
+
+lint:
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+
+format:
+	$(BIN)/ruff check --fix .
+	$(BIN)/ruff format .
+
+clean:
+	rm -rf outputs multirun mlruns.db mlartifacts .pytest_cache

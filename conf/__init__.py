@@ -1,0 +1,1 @@
+"""Hydra configs, shipped inside the package as ``spikevla_cli.conf`` (pkg://spikevla_cli.conf)."""

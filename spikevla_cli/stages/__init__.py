@@ -1,0 +1,58 @@
+"""Stage life cycle shared by every command: compose (Hydra) -> seed -> tracked run -> ``run(cfg, tracker)``.
+
+Each stage module under this package exposes ``run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]``
+and stays short: it wires the parts (models, snn, envs, vln, energy) together. Errors meant for the user are
+``SpikevlaError``s and leave as one line on stderr with exit status 2.
+"""
+
+from __future__ import annotations
+
+import logging
+import sys
+from collections.abc import Sequence
+
+import hydra
+from omegaconf import DictConfig
+
+from spikevla_cli.cli import CONFIG_PATH, Stage, load_task
+from spikevla_cli.errors import SpikevlaError
+
+log = logging.getLogger(__name__)
+
+
+def execute(stage: Stage, cfg: DictConfig) -> dict[str, float]:
+    """Run one job of ``stage`` with a composed config (also used by tests and sweeps)."""
+    from spikevla_cli import tracking
+    from spikevla_cli.runtime import resolve_device, seed_everything
+
+    task = load_task(stage)
+    try:
+        seed_everything(cfg.seed)
+        resolve_device(cfg.device)  # fail on a bad device before any compute or run is created
+        with tracking.start_run(cfg, stage.name) as tracker:
+            metrics = task(cfg, tracker) or {}
+    except SpikevlaError as err:
+        print(f"spikevla {stage.name}: error: {err}", file=sys.stderr)
+        raise SystemExit(2) from None
+    except KeyboardInterrupt:
+        print(f"spikevla {stage.name}: interrupted (run marked KILLED)", file=sys.stderr)
+        raise SystemExit(130) from None
+    return metrics
+
+
+def hydra_entry(stage: Stage, args: Sequence[str]) -> None:
+    """Hand argv to a ``hydra.main`` bound to the stage's primary config."""
+
+    @hydra.main(version_base="1.3", config_path=CONFIG_PATH, config_name=stage.config)
+    def _main(cfg: DictConfig) -> float | None:
+        metrics = execute(stage, cfg)
+        key = cfg.get("optimized_metric")  # lets Hydra sweepers (optuna, nevergrad) optimise a metric
+        return float(metrics[key]) if key and key in metrics else None
+
+    prog = "spikevla " + stage.name
+    saved = sys.argv
+    sys.argv = [prog, *args]
+    try:
+        _main()
+    finally:
+        sys.argv = saved

@@ -1,0 +1,171 @@
+"""One MLflow run per stage job: connect (fail fast), log config/params/git, end with the right status."""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import tempfile
+import time
+from collections.abc import Iterator, Mapping
+from pathlib import Path
+from typing import Any
+from urllib.parse import urlparse
+
+import mlflow
+from mlflow.entities import Metric, Param, RunStatus
+from mlflow.tracking import MlflowClient
+from omegaconf import DictConfig, OmegaConf
+
+from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.tracking.params import METRICS_PER_BATCH, PARAMS_PER_BATCH, chunks, flatten, git_state
+from spikevla_cli.tracking.sweep import parent_run_id
+
+
+class TrackedRun:
+    """Handle a stage uses to log into its MLflow run (thread-safe: every call names the run id)."""
+
+    def __init__(self, client: MlflowClient, run_id: str, output_dir: Path) -> None:
+        self.client = client
+        self.run_id = run_id
+        self.output_dir = output_dir  #: the job's Hydra output dir; artifacts are written here first
+
+    def log_metrics(self, metrics: Mapping[str, float], step: int | None = None) -> None:
+        """Log scalars (names may contain ``/``) at ``step`` (0 when None)."""
+        now = int(time.time() * 1000)
+        rows = [Metric(k, float(v), now, int(step or 0)) for k, v in metrics.items()]
+        for batch in chunks(rows, METRICS_PER_BATCH):
+            self.client.log_batch(self.run_id, metrics=batch)
+
+    def log_params(self, params: Mapping[str, Any]) -> None:
+        """Log extra params (flattened, truncated to MLflow's limits)."""
+        rows = [Param(k, v) for k, v in flatten(dict(params)).items()]
+        for batch in chunks(rows, PARAMS_PER_BATCH):
+            self.client.log_batch(self.run_id, params=batch)
+
+    def set_tags(self, tags: Mapping[str, Any]) -> None:
+        for key, value in tags.items():
+            self.client.set_tag(self.run_id, key, str(value))
+
+    def log_artifact(self, path: str | Path, artifact_path: str | None = None) -> None:
+        """Upload a file or a directory."""
+        path = Path(path)
+        if path.is_dir():
+            self.client.log_artifacts(self.run_id, str(path), artifact_path)
+        else:
+            self.client.log_artifact(self.run_id, str(path), artifact_path)
+
+    def log_text(self, text: str, filename: str) -> None:
+        self.client.log_text(self.run_id, text, filename)
+
+    def log_dict(self, data: Mapping[str, Any], filename: str) -> None:
+        self.client.log_dict(self.run_id, dict(data), filename)
+
+    def log_figure(self, figure: Any, filename: str) -> None:
+        self.client.log_figure(self.run_id, figure, filename)
+
+
+def check_reachable(uri: str, timeout_s: float) -> None:
+    """Fail in seconds (before any compute) when a tracking server or store location is unusable."""
+    parsed = urlparse(uri)
+    if parsed.scheme in ("http", "https"):
+        import requests
+
+        try:
+            requests.get(uri.rstrip("/") + "/health", timeout=timeout_s).raise_for_status()
+        except requests.RequestException as err:
+            raise SpikevlaError(
+                f"tracking.uri={uri}: MLflow server unreachable ({type(err).__name__}); "
+                "start it with `mlflow server` or use a sqlite:/// URI"
+            ) from None
+    elif parsed.scheme == "sqlite":
+        db = Path(uri[len("sqlite:///") :])
+        try:
+            db.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as err:
+            raise SpikevlaError(f"tracking.uri={uri}: cannot create {db.parent} ({err.strerror})") from None
+
+
+def _artifact_location(uri: str, name: str, configured: str | None) -> str | None:
+    """Keep a sqlite store's artifacts beside its database file instead of in the current directory."""
+    if configured:
+        return str(configured)
+    if uri.startswith("sqlite:///"):
+        root = Path(uri[len("sqlite:///") :]).resolve().parent / "mlartifacts"
+        return (root / name.replace("/", "_")).as_uri()
+    return None
+
+
+def _experiment_id(client: MlflowClient, uri: str, name: str, artifacts: str | None) -> str:
+    exp = client.get_experiment_by_name(name)
+    if exp is not None:
+        return exp.experiment_id
+    try:
+        return client.create_experiment(name, artifact_location=_artifact_location(uri, name, artifacts))
+    except mlflow.exceptions.MlflowException:  # created concurrently by a sibling sweep job
+        return client.get_experiment_by_name(name).experiment_id
+
+
+def _output_dir() -> Path:
+    from hydra.core.hydra_config import HydraConfig
+
+    if HydraConfig.initialized():
+        return Path(HydraConfig.get().runtime.output_dir)
+    return Path(tempfile.mkdtemp(prefix="spikevla-"))
+
+
+def connect(cfg: DictConfig) -> tuple[MlflowClient, str]:
+    """Point MLflow at ``tracking.uri`` (checked) and return a client plus the experiment id."""
+    uri = str(cfg.tracking.uri)
+    check_reachable(uri, float(cfg.tracking.get("connect_timeout_s", 5)))
+    os.environ.setdefault("MLFLOW_HTTP_REQUEST_MAX_RETRIES", str(cfg.tracking.get("http_retries", 2)))
+    mlflow.set_tracking_uri(uri)
+    client = MlflowClient(uri)
+    exp_id = _experiment_id(client, uri, str(cfg.tracking.experiment), cfg.tracking.get("artifact_location"))
+    return client, exp_id
+
+
+@contextlib.contextmanager
+def start_run(cfg: DictConfig, stage: str) -> Iterator[TrackedRun]:
+    """Open the job's MLflow run; end it FINISHED, FAILED (exception) or KILLED (Ctrl-C), never RUNNING.
+
+    Nesting: inside an active fluent run (a user's own parent run) the job becomes its child; inside a Hydra
+    multirun it becomes a child of the sweep's parent run (``tracking/sweep.py``), also across processes.
+    """
+    client, exp_id = connect(cfg)
+    tags = {
+        "spikevla.stage": stage,
+        **git_state(),
+        **{f"spikevla.{k}": v for k, v in cfg.tracking.tags.items()},
+    }
+    active = mlflow.active_run()
+    parent = active.info.run_id if active else parent_run_id()
+    if parent:
+        tags["mlflow.parentRunId"] = parent
+    run_name = cfg.tracking.get("run_name") or None
+    run = client.create_run(exp_id, run_name=run_name, tags=tags)
+    tracked = TrackedRun(client, run.info.run_id, _output_dir())
+    status = RunStatus.to_string(RunStatus.FINISHED)
+    try:
+        resolved = OmegaConf.to_container(cfg, resolve=True)
+        tracked.log_params(resolved)
+        tracked.log_text(OmegaConf.to_yaml(resolved), "config.yaml")
+        tracked.set_tags({"spikevla.output_dir": tracked.output_dir})
+        overrides = _overrides()
+        if overrides is not None:
+            tracked.log_text(json.dumps(overrides, indent=1), "overrides.json")
+        yield tracked
+    except KeyboardInterrupt:
+        status = RunStatus.to_string(RunStatus.KILLED)
+        raise
+    except BaseException:
+        status = RunStatus.to_string(RunStatus.FAILED)
+        raise
+    finally:
+        client.set_terminated(tracked.run_id, status=status)
+
+
+def _overrides() -> list[str] | None:
+    from hydra.core.hydra_config import HydraConfig
+
+    return list(HydraConfig.get().overrides.task) if HydraConfig.initialized() else None

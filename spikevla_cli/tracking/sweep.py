@@ -1,0 +1,75 @@
+"""A Hydra callback that gives a multirun (``-m``) one MLflow parent run; every job becomes its child.
+
+The parent's id is written to ``<sweep dir>/.mlflow_parent_run_id`` and exported as an environment variable,
+so jobs find it in the same process (basic launcher), in worker processes (joblib/loky) and on other
+nodes that share the sweep dir (submitit/SLURM).
+"""
+
+from __future__ import annotations
+
+import atexit
+import os
+from pathlib import Path
+from typing import Any
+
+from hydra.core.hydra_config import HydraConfig
+from hydra.experimental.callback import Callback
+from hydra.types import RunMode
+from omegaconf import DictConfig
+
+PARENT_FILE = ".mlflow_parent_run_id"
+PARENT_ENV = "SPIKEVLA_MLFLOW_PARENT_RUN_ID"
+
+
+def parent_run_id() -> str | None:
+    """The sweep parent's run id when this job runs inside a Hydra multirun, else None."""
+    if not HydraConfig.initialized():
+        return None
+    hc = HydraConfig.get()
+    if hc.mode != RunMode.MULTIRUN:
+        return None
+    for candidate in (Path(hc.sweep.dir), Path(hc.runtime.output_dir).parent):
+        marker = candidate / PARENT_FILE
+        if marker.is_file():
+            return marker.read_text().strip() or None
+    return os.environ.get(PARENT_ENV) or None
+
+
+class MlflowSweepCallback(Callback):
+    """Creates the parent run on multirun start and ends it on multirun end (or FAILED at interpreter exit)."""
+
+    def __init__(self, enabled: bool = True) -> None:
+        self.enabled = enabled
+        self._client: Any = None
+        self._run_id: str | None = None
+
+    def on_multirun_start(self, config: DictConfig, **kwargs: Any) -> None:
+        if not self.enabled:
+            return
+        from spikevla_cli.tracking.params import git_state
+        from spikevla_cli.tracking.run import connect
+
+        client, exp_id = connect(config)
+        stage = str(config.hydra.job.name)
+        run = client.create_run(
+            exp_id,
+            run_name=f"{stage}-sweep",
+            tags={"spikevla.stage": stage, "spikevla.sweep": "parent", **git_state()},
+        )
+        self._client, self._run_id = client, run.info.run_id
+        sweep_dir = Path(str(config.hydra.sweep.dir))
+        sweep_dir.mkdir(parents=True, exist_ok=True)
+        (sweep_dir / PARENT_FILE).write_text(self._run_id)
+        os.environ[PARENT_ENV] = self._run_id
+        client.set_tag(self._run_id, "spikevla.sweep_dir", str(sweep_dir))
+        atexit.register(self._finish, "FAILED")  # a job that raised skips on_multirun_end
+
+    def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
+        self._finish("FINISHED")
+
+    def _finish(self, status: str) -> None:
+        if self._run_id is None:
+            return
+        run_id, self._run_id = self._run_id, None
+        os.environ.pop(PARENT_ENV, None)
+        self._client.set_terminated(run_id, status=status)
