@@ -1,0 +1,152 @@
+"""Spiking wrappers of the dense ops: a neuron in front of every Linear/Conv2d input and both matmul operands.
+
+Linear-layer conversion (paper eq. linear_step): the layer runs unchanged on the folded spike wire; since the
+neuron's output has bias 0, the layer's own bias appears in every slot and the next unit takes it from the
+bias pass (slot 0) as its initial state -- "the bias moved into the initial membrane potential".
+
+Per-step statistics (DCGS SOPMonitor semantics, notes/conversion.md sec. 1.8), recorded when the time context
+asks for them: SOP_t = sum over nonzero (graded) input spikes of their fan-out; dense MACs = the ANN layer's.
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from spikevla_cli.snn import timecode as tc
+from spikevla_cli.snn.graded import product_wire
+from spikevla_cli.snn.guard import inside_unit
+from spikevla_cli.snn.neuron import DiffNeuron
+
+
+class _Recorder(nn.Module):
+    """Accumulates per-step SOPs (summed over images) and dense MACs per image across forward passes."""
+
+    kind = "dense"
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.reset_stats()
+
+    def reset_stats(self) -> None:
+        self.sops_steps: torch.Tensor | None = None  # (T,) float64, summed over images seen
+        self.images = 0
+        self.dense_macs = 0.0  # per image
+
+    def _add(self, sops: torch.Tensor, images: int, dense_per_image: float) -> None:
+        sops = sops.detach().to("cpu", torch.float64)
+        if self.sops_steps is None or self.sops_steps.numel() != sops.numel():
+            self.sops_steps = torch.zeros_like(sops)
+            self.images = 0
+        self.sops_steps += sops
+        self.images += images
+        self.dense_macs = float(dense_per_image)
+
+
+def _nnz_steps(z: torch.Tensor) -> torch.Tensor:
+    """Nonzero count per time step of an unfolded wire (T+1, ...) -> (T,) (bias pass excluded)."""
+    return torch.count_nonzero(z[1:].reshape(z.shape[0] - 1, -1), dim=1).to(torch.float64)
+
+
+class SpikingLinear(_Recorder):
+    """Differential neuron + the original ``nn.Linear``/``nn.Conv2d``.
+
+    Shape: as the wrapped layer (time folded into batch in spiking mode).
+    """
+
+    def __init__(self, neuron: DiffNeuron, layer: nn.Module) -> None:
+        super().__init__()
+        if not isinstance(layer, (nn.Linear, nn.Conv2d)):
+            raise TypeError(f"SpikingLinear wraps nn.Linear or nn.Conv2d, got {type(layer).__name__}")
+        self.neuron = neuron
+        self.layer = layer
+        self.kind = "conv2d" if isinstance(layer, nn.Conv2d) else "linear"
+
+    @property
+    def weight(self) -> torch.Tensor:  # some HF code reads e.g. patch_embedding.weight.dtype
+        return self.layer.weight
+
+    @property
+    def bias(self) -> torch.Tensor | None:
+        return self.layer.bias
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        ctx = tc.current()
+        z = self.neuron(x)
+        if ctx is None:
+            return self.layer(z)
+        with inside_unit():
+            y = self.layer(z)
+            if ctx.record:
+                self._record(tc.unfold(z, ctx), y, ctx)
+        return y
+
+    def _record(self, z: torch.Tensor, y: torch.Tensor, ctx: tc.TimeContext) -> None:
+        b = ctx.batch
+        if isinstance(self.layer, nn.Linear):
+            rows = z[0].numel() // (b * self.layer.in_features)
+            dense = rows * self.layer.in_features * self.layer.out_features
+            sops = _nnz_steps(z) * self.layer.out_features
+        else:
+            conv = self.layer
+            k = math.prod(conv.kernel_size)
+            dense = (y.numel() // (ctx.slots * b)) * (conv.in_channels // conv.groups) * k
+            sops = self._conv_sops(z)
+        self._add(sops, b, dense)
+
+    def _conv_sops(self, z: torch.Tensor) -> torch.Tensor:
+        """Exact fan-out count: each nonzero input pixel feeds (out_channels/groups) x (#windows covering it)."""
+        conv = self.layer
+        steps = z.shape[0] - 1
+        nz = (z[1:] != 0).to(torch.float32).flatten(0, 1)  # (T*B, C, H, W)
+        g = conv.groups
+        nz = nz.view(nz.shape[0], g, conv.in_channels // g, *nz.shape[2:]).sum(2)  # (T*B, g, H, W)
+        ones = torch.ones(g, 1, *conv.kernel_size, dtype=nz.dtype, device=nz.device)
+        windows = F.conv2d(
+            nz, ones, stride=conv.stride, padding=conv.padding, dilation=conv.dilation, groups=g
+        )
+        per_step = windows.view(steps, -1).sum(1).to(torch.float64)
+        return per_step * (conv.out_channels // g)
+
+
+class SpikingMatMul(_Recorder):
+    """Two operand neurons + the differential product unit for ``a @ b`` (q k^T, attn v).
+
+    Shape: a (..., N, K), b (..., K, M) -> (..., N, M), time folded into the leading batch dim.
+    """
+
+    kind = "matmul"
+
+    def __init__(self, neuron_a: DiffNeuron, neuron_b: DiffNeuron, mode: str = "expand") -> None:
+        super().__init__()
+        self.neuron_a = neuron_a
+        self.neuron_b = neuron_b
+        self.mode = mode
+
+    def forward(self, a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
+        ctx = tc.current()
+        za, zb = self.neuron_a(a), self.neuron_b(b)
+        if ctx is None:
+            return torch.matmul(za, zb)
+        with inside_unit():
+            ua, ub = tc.unfold(za, ctx), tc.unfold(zb, ctx)
+            out = product_wire(ua, ub, self.mode)
+            if ctx.record:
+                self._record(ua, ub, ctx)
+            return tc.fold(out).to(a.dtype)
+
+    def _record(self, a: torch.Tensor, b: torch.Tensor, ctx: tc.TimeContext) -> None:
+        n, k, m = a.shape[-2], a.shape[-1], b.shape[-1]
+        per_image_products = a[0].numel() // (ctx.batch * n * k)
+        dense = per_image_products * n * k * m
+        nza, nzb = a[1:] != 0, b[1:] != 0
+        # a[t] b[t] / t term: spike-spike coincidences, sum_k (#nonzero a in column k) * (#nonzero b in row k).
+        coinc = (nza.sum(-2, dtype=torch.float64) * nzb.sum(-1, dtype=torch.float64)).flatten(1).sum(1)
+        # a[t] c_b[t-1] and c_a[t-1] b[t]: each spike fans out to M (resp. N) outputs; c[0] = 0 at t = 1
+        # because the operands are neuron outputs (bias 0), so these terms start at t = 2.
+        cross = _nnz_steps(a) * m + _nnz_steps(b) * n
+        cross[0] = 0.0
+        self._add(coinc + cross, ctx.batch, dense)
