@@ -1,0 +1,73 @@
+"""Non-learning VLN agents: the oracle (shortest-path sensor), VLN-CE's random agent and a forward-only agent.
+
+Actions: 0 STOP, 1 MOVE_FORWARD, 2 TURN_LEFT, 3 TURN_RIGHT. Each agent is deterministic given its seed and the
+episode id, so a resumed evaluation reproduces the episodes it had not finished.
+"""
+
+from __future__ import annotations
+
+import zlib
+
+import numpy as np
+
+from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.vln.dataset import VLNEpisode
+
+STOP, FORWARD, LEFT, RIGHT = 0, 1, 2, 3
+
+
+class OracleAgent:
+    """Acts on the privileged ``shortest_path_sensor`` observation (VLN-CE's oracle action sensor)."""
+
+    name = "oracle"
+
+    def reset(self, episode: VLNEpisode) -> None:
+        self.episode_id = episode.episode_id
+
+    def act(self, observations: dict) -> int:
+        if "shortest_path_sensor" not in observations:
+            raise SpikevlaError(
+                "agent=oracle: the backend provides no shortest_path_sensor observation "
+                "(set backend.shortest_path_sensor=true)"
+            )
+        return int(observations["shortest_path_sensor"])
+
+
+class RandomAgent:
+    """VLN-CE's ``RandomAgent``: i.i.d. actions with probabilities ``probs`` over [STOP, FWD, LEFT, RIGHT]."""
+
+    name = "random"
+
+    def __init__(self, probs: list[float] | tuple[float, ...] = (0.02, 0.68, 0.15, 0.15), seed: int = 0):
+        p = np.asarray(probs, dtype=np.float64)
+        if p.shape != (4,) or (p < 0).any() or not np.isclose(p.sum(), 1.0):
+            raise SpikevlaError(f"agent.probs={list(probs)}: need 4 non-negative probabilities summing to 1")
+        self.probs, self.seed = p, int(seed)
+
+    def reset(self, episode: VLNEpisode) -> None:
+        # per-episode stream: resuming after episode k gives the same actions as an uninterrupted run
+        self.rng = np.random.default_rng([self.seed, zlib.crc32(episode.episode_id.encode())])
+
+    def act(self, observations: dict) -> int:
+        return int(self.rng.choice(4, p=self.probs))
+
+
+class ForwardAgent:
+    """Walks straight for ``forward_steps`` actions, then STOPs (VLN-CE's HandcraftedAgent without its turns).
+
+    37 steps x 0.25 m = 9.25 m, VLN-CE's choice: about the mean R2R path length.
+    """
+
+    name = "forward"
+
+    def __init__(self, forward_steps: int = 37):
+        if int(forward_steps) < 0:
+            raise SpikevlaError(f"agent.forward_steps={forward_steps}: must be >= 0")
+        self.forward_steps = int(forward_steps)
+
+    def reset(self, episode: VLNEpisode) -> None:
+        self.t = 0
+
+    def act(self, observations: dict) -> int:
+        self.t += 1
+        return FORWARD if self.t <= self.forward_steps else STOP

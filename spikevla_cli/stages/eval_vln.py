@@ -1,0 +1,71 @@
+"""``spikevla eval embedded|r2r|rxr``: VLN-CE evaluation of an agent on a benchmark split.
+
+Life cycle: load the split (R2R-CE / RxR-CE files), build the backend (embedded discrete/legged simulator or the
+habitat adapter) and the agent, run the resumable episode loop into ``<output_dir>/episodes.jsonl``, then log the
+mean metrics (contract names ``ne os sr spl ndtw sdtw path_length steps episodes`` [+ ``energy_j``]), a
+VLN-CE-style ``stats_<agent>_<split>.json``, top-down trajectory plots and one episode video.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+
+from omegaconf import DictConfig
+
+from spikevla_cli.agents import build_agent
+from spikevla_cli.tracking import TrackedRun
+from spikevla_cli.vln.benchmark import load_benchmark, make_env, metrics_kwargs, select
+from spikevla_cli.vln.evaluator import evaluate
+from spikevla_cli.vln.metrics import aggregate
+
+log = logging.getLogger(__name__)
+
+
+def _houses(records: list[dict], scenes_dir) -> dict:
+    from spikevla_cli.vln.house import House
+
+    out = {}
+    for rec in records:
+        layout = (scenes_dir / rec["scene_id"]).with_suffix(".json")
+        out[rec["scene_id"]] = House.load(layout) if layout.is_file() else None
+    return out
+
+
+def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
+    episodes, scenes_dir = load_benchmark(cfg.benchmark)
+    episodes = select(episodes, cfg.eval.episodes)
+    metrics_kw = metrics_kwargs(cfg)
+    agent = build_agent(cfg.agent)
+    env = make_env(cfg, scenes_dir)
+    out = tracker.output_dir / "episodes.jsonl"
+    try:
+        records, videos = evaluate(
+            env, agent, episodes, out,
+            resume=bool(cfg.eval.resume), max_steps=int(cfg.benchmark.task.max_steps), metrics_kw=metrics_kw,
+            video_episodes=int(cfg.eval.video_episodes), progress=bool(cfg.eval.progress),
+        )  # fmt: skip
+    finally:
+        if hasattr(env, "close"):
+            env.close()
+    stats = aggregate(records)
+    name = getattr(agent, "name", type(agent).__name__)
+    stats_path = tracker.output_dir / f"stats_{name}_{cfg.benchmark.split}.json"
+    stats_path.write_text(json.dumps(stats, indent=4))
+    tracker.log_metrics(stats)
+    tracker.log_artifact(out)
+    tracker.log_artifact(stats_path)
+    if int(cfg.eval.plot_episodes) > 0:
+        from spikevla_cli.vln.plots import trajectory_figure
+
+        shown = records[: int(cfg.eval.plot_episodes)]
+        fig = trajectory_figure(shown, _houses(shown, scenes_dir))
+        fig.savefig(tracker.output_dir / "trajectories.png", dpi=130)
+        tracker.log_artifact(tracker.output_dir / "trajectories.png")
+    for ep_id, frames in videos.items():
+        from spikevla_cli.vln.plots import write_video
+
+        tracker.log_artifact(write_video(frames, tracker.output_dir / f"episode_{ep_id}.mp4"))
+    log.info("%s on %s/%s (%d episodes): %s", name, cfg.benchmark.name, cfg.benchmark.split, len(records),
+             {k: round(v, 3) for k, v in stats.items()})  # fmt: skip
+    return stats

@@ -1,0 +1,150 @@
+"""Episode loop with a resumable, kill -9 safe per-episode JSONL.
+
+The evaluator knows only two small protocols: a :class:`VLNEnv` (the discrete or legged embedded simulator, or
+the habitat adapter) and an :class:`Agent` (oracle/random/forward here, the VLA from the finetune stage). It never
+imports a model. Each finished episode is one JSON line, written and fsync'ed before the next episode starts; a
+rerun on the same file skips every episode already there and drops a torn last line, so no episode is duplicated
+or lost.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+
+from spikevla_cli.vln.dataset import VLNEpisode
+from spikevla_cli.vln.metrics import EpisodeMeasures
+
+
+@runtime_checkable
+class VLNEnv(Protocol):
+    """What the evaluator needs from a backend. Positions are Habitat frame ``(3,)``."""
+
+    def reset(self, episode: VLNEpisode) -> dict: ...
+
+    def step(self, action: int) -> dict: ...
+
+    @property
+    def position(self) -> np.ndarray: ...
+
+    def geodesic_distance(self, position: np.ndarray, goals: list[list[float]]) -> float: ...
+
+
+@runtime_checkable
+class Agent(Protocol):
+    """A VLN agent: ``reset`` per episode, ``act`` maps observations to 0 STOP / 1 FORWARD / 2 LEFT / 3 RIGHT.
+
+    Optional: ``episode_energy_j() -> float`` (model agents report their inference energy per episode).
+    """
+
+    def reset(self, episode: VLNEpisode) -> None: ...
+
+    def act(self, observations: dict) -> int: ...
+
+
+def read_done(path: Path) -> dict[str, dict]:
+    """Complete records of a JSONL keyed by episode_id; a torn final line is cut off the file."""
+    done: dict[str, dict] = {}
+    if not path.is_file():
+        return done
+    raw = path.read_bytes()
+    good_end = 0
+    for line in raw.splitlines(keepends=True):
+        if not line.endswith(b"\n"):
+            break
+        try:
+            rec = json.loads(line)
+        except json.JSONDecodeError:
+            break
+        done[str(rec["episode_id"])] = rec
+        good_end += len(line)
+    if good_end != len(raw):
+        with open(path, "r+b") as f:
+            f.truncate(good_end)
+    return done
+
+
+def _finite(x: Any) -> Any:
+    """JSON has no inf/nan: store them as strings that float() reads back."""
+    if isinstance(x, float) and not math.isfinite(x):
+        return str(x)
+    return x
+
+
+def run_episode(
+    env: VLNEnv, agent: Agent, ep: VLNEpisode, max_steps: int, metrics_kw: dict, frames: list | None = None
+) -> dict:
+    obs = env.reset(ep)
+    agent.reset(ep)
+    goals = [g["position"] for g in ep.goals]
+    m = EpisodeMeasures(lambda p: env.geodesic_distance(p, goals), ep.gt_locations, **metrics_kw)
+    m.reset(env.position)
+    if frames is not None and "rgb" in obs:
+        frames.append(obs["rgb"])
+    for _ in range(max_steps):
+        action = int(agent.act(obs))
+        obs = env.step(action)
+        m.update(action, env.position)
+        if frames is not None and "rgb" in obs:
+            frames.append(obs["rgb"])
+        if action == 0:
+            break
+    rec = {"episode_id": ep.episode_id, "trajectory_id": ep.trajectory_id, "scene_id": ep.scene_id}
+    rec.update(m.result())
+    rec["reference_locations"] = ep.gt_locations or []
+    if hasattr(agent, "episode_energy_j"):
+        rec["energy_j"] = float(agent.episode_energy_j())
+    if hasattr(env, "episode_stats"):
+        rec.update(env.episode_stats())
+    return rec
+
+
+def evaluate(
+    env: VLNEnv,
+    agent: Agent,
+    episodes: Iterable[VLNEpisode],
+    out_path: str | Path,
+    *,
+    resume: bool = True,
+    max_steps: int = 500,
+    metrics_kw: dict | None = None,
+    video_episodes: int = 0,
+    progress: bool = True,
+) -> tuple[list[dict], dict[str, list]]:
+    """Evaluate ``agent`` on ``episodes``; returns (records of all requested episodes, {episode_id: frames}).
+
+    With ``resume`` the records already in ``out_path`` are reused; without it the file is started afresh.
+    """
+    from tqdm import tqdm
+
+    episodes = list(episodes)
+    out_path = Path(out_path)
+    out_path.parent.mkdir(parents=True, exist_ok=True)
+    if not resume and out_path.exists():
+        out_path.unlink()
+    done = read_done(out_path)
+    todo = [e for e in episodes if e.episode_id not in done]
+    videos: dict[str, list] = {}
+    bar = tqdm(total=len(episodes), initial=len(episodes) - len(todo), disable=not progress, desc="episodes")
+    with open(out_path, "a", encoding="utf-8") as f:
+        for ep in todo:
+            frames = [] if len(videos) < video_episodes else None
+            rec = run_episode(env, agent, ep, max_steps, metrics_kw or {}, frames)
+            if frames:
+                videos[ep.episode_id] = frames
+            f.write(json.dumps({k: _finite(v) for k, v in rec.items()}) + "\n")
+            f.flush()
+            os.fsync(f.fileno())
+            done[ep.episode_id] = rec
+            bar.update(1)
+            bar.set_postfix(
+                sr=f"{np.mean([done[e.episode_id]['success'] for e in episodes if e.episode_id in done]):.2f}"
+            )
+    bar.close()
+    return [done[e.episode_id] for e in episodes], videos
