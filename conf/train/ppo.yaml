@@ -1,0 +1,20 @@
+# PPO settings for `spikevla train-policy` (rsl-rl-lib 5.x OnPolicyRunner / PPO keyword arguments).
+iterations: 1500                # legged_gym Go2 rough / Isaac Lab rough use 1500; flat Isaac Lab 300 at 4096 envs
+resume: null                    # path of a checkpoint (model_<it>.pt / last.pt) to continue from, same iteration counter
+num_steps_per_env: 24           # rollout length per iteration (legged_gym / Isaac Lab / playground rsl config)
+save_interval: 50               # checkpoint every 50 iterations (mujoco_playground rsl config)
+init_at_random_ep_len: true     # spread episode phases so resets do not happen in lockstep
+max_wall_s: null                # stop after this many seconds (a checkpoint is written); null = no limit
+threads: 1                      # torch threads: one beat two on 2 cores (notes/spikea_rslrl_go2.md addendum)
+algorithm:                      # rsl_rl PPO defaults unless noted (legged_gym / Isaac Lab Go2 use the same)
+  learning_rate: 1.0e-3
+  schedule: adaptive
+  desired_kl: 0.01
+  entropy_coef: 0.01
+  num_learning_epochs: 5
+  num_mini_batches: 4
+  clip_param: 0.2
+  gamma: 0.99
+  lam: 0.95
+  value_loss_coef: 1.0
+  max_grad_norm: 1.0

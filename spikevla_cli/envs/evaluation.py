@@ -1,0 +1,177 @@
+"""Closed-loop evaluation of a Go2 policy: episodes, command schedules, tracking metrics, energy hooks.
+
+Metric definitions (contract of ``spikevla eval go2``; Isaac Lab ``UniformVelocityCommand`` style):
+``lin_vel_error`` = mean over every evaluated control step of ||cmd_xy - v_xy||_2 (m/s, base frame),
+``ang_vel_error`` = mean of |cmd_wz - w_z| (rad/s); ``mean_episode_length`` in control steps (max 1000);
+``mean_reward`` = mean undiscounted episode return; ``fall_rate`` = fraction of episodes ended by a fall.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+from torch import nn
+
+from spikevla_cli.energy import LayerStat
+from spikevla_cli.envs.go2_velocity import Go2VelocityEnv
+from spikevla_cli.errors import SpikevlaError
+
+#: NaVILA's low-level velocity vocabulary (forward 0.5 m/s, turn +-pi/6 rad/s, stop), as (vx, vy, wz).
+NAVILA_COMMANDS = np.array(
+    [[0.5, 0.0, 0.0], [0.0, 0.0, math.pi / 6], [0.0, 0.0, -math.pi / 6], [0.0, 0.0, 0.0]]
+)
+
+
+@dataclass
+class EpisodeStats:
+    """Per-episode results; the step-weighted error sums give the contract means."""
+
+    length: list[int] = field(default_factory=list)
+    reward: list[float] = field(default_factory=list)
+    lin_err: list[float] = field(default_factory=list)  # per-episode mean
+    ang_err: list[float] = field(default_factory=list)
+    fell: list[bool] = field(default_factory=list)
+    lin_sum: float = 0.0
+    ang_sum: float = 0.0
+    steps: int = 0
+
+    def summary(self, prefix: str = "") -> dict[str, float]:
+        n = max(self.steps, 1)
+        return {
+            f"{prefix}lin_vel_error": self.lin_sum / n,
+            f"{prefix}ang_vel_error": self.ang_sum / n,
+            f"{prefix}mean_episode_length": float(np.mean(self.length)),
+            f"{prefix}mean_reward": float(np.mean(self.reward)),
+            f"{prefix}fall_rate": float(np.mean(self.fell)),
+        }
+
+
+class CommandSchedule:
+    """``uniform``: the env's own resampling (standing commands off); ``navila``: random NaVILA commands held
+    for U(hold_s) seconds each."""
+
+    def __init__(self, kind: str, env: Go2VelocityEnv, rng: np.random.Generator, hold_s=(1.0, 3.0)):
+        if kind not in ("uniform", "navila"):
+            raise SpikevlaError(f"eval.commands={kind}: expected uniform or navila")
+        self.kind, self.env, self.rng, self.hold_s = kind, env, rng, hold_s
+        self.timer = np.zeros(env.num_envs)
+
+    def apply(self) -> None:
+        """Set new commands where the hold time ran out (call before each step)."""
+        if self.kind == "uniform":
+            return
+        ids = np.flatnonzero(self.timer <= 0)
+        if len(ids):
+            self.env.cmd[ids] = NAVILA_COMMANDS[self.rng.integers(0, len(NAVILA_COMMANDS), size=len(ids))]
+            self.timer[ids] = self.rng.uniform(*self.hold_s, size=len(ids))
+        self.env.cmd_timer[:] = 1e9
+        self.timer -= self.env.dt
+
+
+def run_episodes(
+    env: Go2VelocityEnv,
+    policy: Callable[[object], torch.Tensor],
+    episodes: int,
+    commands: str,
+    seed: int,
+    on_step: Callable[[int], None] | None = None,
+) -> EpisodeStats:
+    """Run ``episodes`` full episodes (each env runs one episode per round, rounds until enough).
+
+    ``policy(obs_tensordict) -> actions (N, 12)``; ``on_step(t)`` is called after every env step (video).
+    """
+    stats = EpisodeStats()
+    n = env.num_envs
+    rng = np.random.default_rng(seed)
+    global_step = 0
+    while len(stats.length) < episodes:
+        env._reset_envs(np.arange(n))
+        if commands == "uniform":
+            env.cfg["commands"] = {**env.cfg["commands"], "standing_prob": 0.0}
+        env._sample_commands(np.arange(n))
+        sched = CommandSchedule(commands, env, rng)
+        obs = env._compute_obs()
+        active = np.ones(n, dtype=bool)
+        ret = np.zeros(n)
+        lin = np.zeros(n)
+        ang = np.zeros(n)
+        steps = np.zeros(n, dtype=np.int64)
+        while active.any():
+            sched.apply()
+            obs = env._compute_obs() if commands == "navila" else obs
+            with torch.inference_mode():
+                actions = policy(obs)
+            obs, rew, done, extras = env.step(actions)
+            lin_e = env.lin_vel_error
+            ang_e = env.ang_vel_error
+            ret[active] += rew.numpy()[active]
+            lin[active] += lin_e[active]
+            ang[active] += ang_e[active]
+            steps[active] += 1
+            stats.lin_sum += float(lin_e[active].sum())
+            stats.ang_sum += float(ang_e[active].sum())
+            stats.steps += int(active.sum())
+            if on_step is not None:
+                on_step(global_step)
+            global_step += 1
+            for j, i in enumerate(extras.get("done_ids", [])):
+                if active[i] and len(stats.length) < episodes:
+                    stats.length.append(int(steps[i]))
+                    stats.reward.append(float(ret[i]))
+                    stats.lin_err.append(float(lin[i] / steps[i]))
+                    stats.ang_err.append(float(ang[i] / steps[i]))
+                    stats.fell.append(bool(extras["fell"][j]))
+                active[i] = False
+            if len(stats.length) >= episodes:
+                break
+    return stats
+
+
+class SpikeCounter:
+    """Forward hooks on Spike-A's layers: counts nonzero input spikes per inference for SOP accounting.
+
+    ``stats()`` returns the paper's layer list: the population encoder (real-valued input, charged dense MACs)
+    first, then every spiking fully connected layer (SOPs = input spikes x fan-out), then the grouped rate
+    decoder (SOPs = output spikes x 1).
+    """
+
+    def __init__(self, actor: nn.Module):
+        self.actor = actor
+        self.nnz = [0.0] * (len(actor.fcs) + 1)
+        self.inferences = 0
+        self._handles = [fc.register_forward_hook(self._hook(i)) for i, fc in enumerate(actor.fcs)]
+        self._handles.append(actor.neurons[-1].register_forward_hook(self._out_hook))
+
+    def _hook(self, i: int):
+        def fn(_m, inputs, _out):
+            x = inputs[0]
+            self.nnz[i] += float((x != 0).sum())
+            if i == 0:
+                self.inferences += int(x.shape[1]) if x.dim() == 3 else int(x.shape[0])
+
+        return fn
+
+    def _out_hook(self, _m, _inputs, out):
+        self.nnz[-1] += float((out != 0).sum())
+
+    def stats(self) -> list[LayerStat]:
+        a = self.actor
+        n = max(self.inferences, 1)
+        t = a.timesteps
+        out = [LayerStat("encoder", "population", float(a.encoder.out_dim), 0.0, t)]
+        for i, fc in enumerate(a.fcs):
+            out.append(LayerStat(f"fcs.{i}", "linear", float(fc.in_features * fc.out_features),
+                                 self.nnz[i] / n * fc.out_features, t))  # fmt: skip
+        dec = a.decoder
+        out.append(
+            LayerStat("decoder", "grouped_linear", float(dec.act_dim * dec.pop_dim), self.nnz[-1] / n, t)
+        )
+        return out
+
+    def close(self) -> None:
+        for h in self._handles:
+            h.remove()

@@ -1,0 +1,170 @@
+"""Spike-A: population-coded spiking actor for rsl-rl-lib PPO (paper section "Spiking Neural Network for
+Action Policy").
+
+obs (normalised, B x D) -> population encoder (D*P receptive fields) -> deterministic soft-reset IF spikes
+over T steps -> fully connected spiking layers (IF / LIF / current-based LIF, surrogate-gradient BPTT) ->
+output populations (A x Q spiking neurons) -> rate decoder a = W_d . mean_t(spikes) + b_d.
+Neuron state is zeroed at every forward call, i.e. at every control step (PopSAN does the same).
+
+:class:`SpikeAModel` subclasses rsl_rl's ``MLPModel`` so PPO, the observation normaliser and the Gaussian
+action distribution are reused unchanged; only ``self.mlp`` is replaced by :class:`SpikingActor`.
+Named in config as ``class_name: spikevla_cli.models.spike_a:SpikeAModel``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import torch
+from rsl_rl.models import MLPModel
+from tensordict import TensorDict
+from torch import nn
+
+from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.snn.population import PopulationDecoder, PopulationEncoder, deterministic_if_encode
+from spikevla_cli.snn.surrogate import SURROGATES
+
+NEURONS = ("if", "lif", "clif")
+
+
+class SpikingNeuron(nn.Module):
+    """Charge -> fire -> reset over the leading time axis.
+
+    * ``if``: v += I; s = H(v - th); v -= th*s (soft reset).
+    * ``lif``: v = v_decay*v*(1 - s_prev) + I; s = H(v - th) (hard reset).
+    * ``clif`` (PopSAN): c = c_decay*c + I; v = v_decay*v*(1 - s_prev) + c; s = H(v - th).
+    Constants default to PopSAN's (th 0.5, c_decay 0.5, v_decay 0.75, rect window 0.5).
+
+    Shapes: ``forward(current: (T, B, N)) -> spikes (T, B, N)``; ``step(I (B, N), state) -> (s, state)``.
+    """
+
+    def __init__(
+        self, kind: str = "clif", threshold=0.5, c_decay=0.5, v_decay=0.75, surrogate="rect", width=0.5
+    ):
+        super().__init__()
+        if kind not in NEURONS:
+            raise SpikevlaError(f"policy.neuron={kind}: expected one of {list(NEURONS)}")
+        if surrogate not in SURROGATES:
+            raise SpikevlaError(f"policy.surrogate={surrogate}: expected one of {sorted(SURROGATES)}")
+        self.kind, self.th, self.cd, self.vd = kind, float(threshold), float(c_decay), float(v_decay)
+        self._spike, self.width = SURROGATES[surrogate], float(width)
+
+    def step(self, current: torch.Tensor, state: tuple | None) -> tuple[torch.Tensor, tuple]:
+        zeros = torch.zeros_like(current)
+        c, v, s = state if state is not None else (zeros, zeros, zeros)
+        if self.kind == "if":
+            v = v + current
+            s = self._spike(v - self.th, self.width)
+            v = v - self.th * s
+        elif self.kind == "lif":
+            v = self.vd * v * (1.0 - s) + current
+            s = self._spike(v - self.th, self.width)
+        else:
+            c = self.cd * c + current
+            v = self.vd * v * (1.0 - s) + c
+            s = self._spike(v - self.th, self.width)
+        return s, (c, v, s)
+
+    def forward(self, current: torch.Tensor) -> torch.Tensor:
+        state, out = None, []
+        for t in range(current.shape[0]):
+            s, state = self.step(current[t], state)
+            out.append(s)
+        return torch.stack(out)
+
+
+class SpikingActor(nn.Module):
+    """Population-coded SNN mapping normalised observations (B, D) to action means (B, A).
+
+    ``forward`` runs layer by layer over all T steps (one matmul per layer on T*B rows); :meth:`forward_stepwise`
+    runs time step by time step through the whole network. Both compute the same function (tested).
+    After a forward pass, :attr:`last_spikes` holds each spiking layer's (T, B, N) output for energy accounting.
+    """
+
+    def __init__(
+        self,
+        in_dim: int,
+        out_dim: int,
+        hidden_dims: Sequence[int] = (128, 128),
+        timesteps: int = 3,
+        pop_dim: int = 5,
+        kernel: str = "laplacian",
+        decoder_pop_dim: int = 10,
+        neuron: str = "clif",
+        mean_range: Sequence[float] = (-3.0, 3.0),
+        sigma_init: float = 1.0,
+        encoder: dict | None = None,
+        neuron_cfg: dict | None = None,
+    ):
+        super().__init__()
+        if int(timesteps) < 1:
+            raise SpikevlaError(f"policy.timesteps={timesteps}: must be >= 1")
+        if int(decoder_pop_dim) < 1:
+            raise SpikevlaError(f"policy.decoder_pop_dim={decoder_pop_dim}: must be >= 1")
+        if not hidden_dims or any(int(h) < 1 for h in hidden_dims):
+            raise SpikevlaError(f"policy.actor_dims={list(hidden_dims)}: need at least one layer, sizes >= 1")
+        self.timesteps = int(timesteps)
+        self.enc_cfg = {"lam": 1.0, "theta": 1.0, "eps": 1e-3, **(encoder or {})}
+        self.encoder = PopulationEncoder(in_dim, pop_dim, kernel, mean_range, sigma_init)
+        dims = [self.encoder.out_dim, *[int(h) for h in hidden_dims], int(out_dim) * int(decoder_pop_dim)]
+        self.fcs = nn.ModuleList(nn.Linear(a, b) for a, b in zip(dims[:-1], dims[1:], strict=True))
+        self.neurons = nn.ModuleList(SpikingNeuron(neuron, **(neuron_cfg or {})) for _ in self.fcs)
+        self.decoder = PopulationDecoder(out_dim, decoder_pop_dim)
+        self.last_spikes: list[torch.Tensor] = []
+
+    def encode(self, x: torch.Tensor) -> torch.Tensor:
+        """(B, D) -> encoder spike trains (T, B, D*P)."""
+        return deterministic_if_encode(self.encoder(x), self.timesteps, **self.enc_cfg)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        s = self.encode(x)
+        spikes = [s]
+        for fc, neuron in zip(self.fcs, self.neurons, strict=True):
+            s = neuron(fc(s))
+            spikes.append(s)
+        self.last_spikes = spikes
+        return self.decoder(s.mean(0))
+
+    def forward_stepwise(self, x: torch.Tensor) -> torch.Tensor:
+        """Same function as :meth:`forward`, evaluated one time step at a time through every layer."""
+        enc = self.encode(x)
+        states: list[tuple | None] = [None] * len(self.fcs)
+        acc = 0.0
+        for t in range(self.timesteps):
+            s = enc[t]
+            for i, (fc, neuron) in enumerate(zip(self.fcs, self.neurons, strict=True)):
+                s, states[i] = neuron.step(fc(s), states[i])
+            acc = acc + s
+        return self.decoder(acc / self.timesteps)
+
+
+class SpikeAModel(MLPModel):
+    """rsl-rl-lib actor model whose body is :class:`SpikingActor` (obs normalisation + Gaussian head reused).
+
+    Constructed by PPO as ``SpikeAModel(obs, obs_groups, "actor", num_actions, **cfg)``.
+    """
+
+    def __init__(
+        self,
+        obs: TensorDict,
+        obs_groups: dict[str, list[str]],
+        obs_set: str,
+        output_dim: int,
+        hidden_dims: Sequence[int] = (128, 128),
+        obs_normalization: bool = True,
+        distribution_cfg: dict | None = None,
+        activation: str = "elu",
+        **snn_cfg,
+    ) -> None:
+        super().__init__(
+            obs, obs_groups, obs_set, output_dim, [8], activation, obs_normalization, distribution_cfg
+        )
+        out = self.distribution.input_dim if self.distribution is not None else output_dim
+        if isinstance(out, (list, tuple)):
+            raise SpikevlaError(
+                "policy.distribution: Spike-A needs a GaussianDistribution (one mean per action)"
+            )
+        self.mlp = SpikingActor(self._get_latent_dim(), int(out), list(hidden_dims), **snn_cfg)
+
+    def as_jit(self) -> nn.Module:
+        raise NotImplementedError("Spike-A uses a custom autograd surrogate; export with as_onnx instead")

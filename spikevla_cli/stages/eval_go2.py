@@ -1,0 +1,177 @@
+"""``spikevla eval go2 checkpoint=<file>``: closed-loop velocity tracking of a trained Go2 policy.
+
+Loads a ``train-policy`` checkpoint (``torch.load(weights_only=True)``), rebuilds the env and actor from its
+``infos["spikevla"]`` metadata, runs ``eval.episodes`` deterministic episodes under ``eval.commands``
+(uniform | navila) and the same episodes with a standing-still reference (zero action = hold the home pose),
+and logs the contract metrics (:mod:`spikevla_cli.envs.evaluation`), actor energy (paper presets), a
+per-episode CSV and an off-screen video of one episode.
+"""
+
+from __future__ import annotations
+
+import csv
+import logging
+import os
+from pathlib import Path
+
+import numpy as np
+import torch
+from omegaconf import DictConfig, OmegaConf
+from rsl_rl.utils import resolve_class
+
+from spikevla_cli.energy import ann_energy, dense_macs, memory_mb, snn_energy
+from spikevla_cli.envs.evaluation import EpisodeStats, SpikeCounter, run_episodes
+from spikevla_cli.envs.go2_velocity import Go2VelocityEnv
+from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.stages.train_policy import load_checkpoint
+from spikevla_cli.tracking import TrackedRun
+
+log = logging.getLogger(__name__)
+
+
+def build_actor(ckpt: dict, env: Go2VelocityEnv, path: str) -> torch.nn.Module:
+    """Instantiate the checkpoint's actor class for ``env`` and load its weights (strict)."""
+    meta = ckpt["infos"]["spikevla"]
+    cls, kwargs = resolve_class(dict(meta["actor"]))
+    try:
+        actor = cls(env.get_observations(), meta["obs_groups"], "actor", env.num_actions, **kwargs)
+        actor.load_state_dict(ckpt["actor_state_dict"], strict=True)
+    except (RuntimeError, KeyError, TypeError, ValueError) as exc:
+        msg = str(exc).splitlines()[0][:160]
+        raise SpikevlaError(
+            f"checkpoint={path}: weights do not match the recorded architecture ({msg})"
+        ) from None
+    return actor.eval()
+
+
+def actor_energy(actor: torch.nn.Module, counter: SpikeCounter | None, env: Go2VelocityEnv, preset) -> dict:
+    """Energy/ACE per inference (one control step) and memory of the actor network (not the critic)."""
+    x = actor.get_latent(env.get_observations()[:1])
+    if counter is not None:
+        est = snn_energy(counter.stats(), preset)
+        neurons = sum(fc.out_features for fc in actor.mlp.fcs) + actor.mlp.encoder.out_dim
+        state = [torch.zeros(2 * neurons)]  # membrane + current of every neuron
+        rates = {f"energy/rate_{s.name}": s.rate for s in counter.stats()[1:]}
+    else:
+        est = ann_energy(dense_macs(actor.mlp, x), preset)
+        state, rates = [], {}
+    return {
+        "energy_uj": est.energy_j * 1e6,
+        "ace": float(est.ace),
+        "mem_mb": memory_mb(actor, state),
+        "energy/macs": float(est.macs),
+        "energy/acs": float(est.acs),
+        **rates,
+    }
+
+
+class VideoRecorder:
+    """Off-screen frames of env 0 (MUJOCO_GL=osmesa|egl), written as mp4 or gif with imageio."""
+
+    def __init__(self, env: Go2VelocityEnv, steps: int, size: tuple[int, int], every: int):
+        import mujoco
+
+        try:
+            self.renderer = mujoco.Renderer(env.model, height=size[0], width=size[1])
+        except Exception as exc:
+            raise SpikevlaError(
+                f"eval.video=true: off-screen rendering unavailable (MUJOCO_GL={os.environ.get('MUJOCO_GL')}, "
+                f"{type(exc).__name__}); install libosmesa6 (MUJOCO_GL=osmesa) or EGL, or set eval.video=false"
+            ) from None
+        self.mujoco, self.env, self.steps, self.every = mujoco, env, steps, every
+        self.data = mujoco.MjData(env.model)
+        self.cam = mujoco.MjvCamera()
+        self.cam.distance, self.cam.elevation, self.cam.azimuth = 1.5, -20.0, 135.0
+        self.frames: list[np.ndarray] = []
+
+    def __call__(self, t: int) -> None:
+        if t >= self.steps or t % self.every:
+            return
+        m = self.mujoco
+        m.mj_setState(self.env.model, self.data, self.env.physics.state[0], m.mjtState.mjSTATE_FULLPHYSICS)
+        m.mj_forward(self.env.model, self.data)
+        self.cam.lookat[:] = self.data.qpos[:3]
+        self.renderer.update_scene(self.data, self.cam)
+        self.frames.append(self.renderer.render().copy())
+
+    def save(self, path: Path, fps: float) -> Path:
+        import imageio.v2 as imageio
+
+        if path.suffix == ".gif":
+            imageio.mimsave(path, self.frames, duration=1.0 / fps)
+        else:
+            imageio.mimsave(path, self.frames, fps=fps, macro_block_size=1)
+        self.renderer.close()
+        return path
+
+
+def write_csv(path: Path, rows: dict[str, EpisodeStats]) -> None:
+    """One row per (policy, episode): length, return, mean errors, fell."""
+    with path.open("w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["policy", "episode", "length", "reward", "lin_vel_error", "ang_vel_error", "fell"])
+        for name, s in rows.items():
+            for i in range(len(s.length)):
+                w.writerow([name, i, s.length[i], f"{s.reward[i]:.4f}", f"{s.lin_err[i]:.4f}",
+                            f"{s.ang_err[i]:.4f}", int(s.fell[i])])  # fmt: skip
+
+
+def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
+    """Evaluate ``checkpoint``; returns the contract metrics."""
+    torch.set_num_threads(int(cfg.eval.threads))
+    if not cfg.checkpoint:
+        raise SpikevlaError(
+            "checkpoint=null: give a policy checkpoint, e.g. checkpoint=data/checkpoints/spike_a_go2_flat.pt"
+        )
+    episodes = int(cfg.eval.episodes)
+    if episodes < 1:
+        raise SpikevlaError(f"eval.episodes={episodes}: must be >= 1")
+    if str(cfg.eval.commands) not in ("uniform", "navila"):
+        raise SpikevlaError(f"eval.commands={cfg.eval.commands}: expected uniform or navila")
+    ckpt = load_checkpoint(str(cfg.checkpoint))
+    meta = ckpt["infos"]["spikevla"]
+    env_cfg = dict(meta["env"])
+    env_cfg.update(OmegaConf.to_container(cfg.eval.env_overrides, resolve=True) or {})
+    num_envs = min(episodes, int(cfg.eval.num_envs))
+    env = Go2VelocityEnv(env_cfg, num_envs, seed=int(cfg.seed))
+    actor = build_actor(ckpt, env, str(cfg.checkpoint))
+    is_snn = meta["policy"]["name"] == "spike_a"
+    counter = SpikeCounter(actor.mlp) if is_snn else None
+    video = None
+    if bool(cfg.eval.video):
+        video = VideoRecorder(
+            env, int(cfg.eval.video_steps), tuple(cfg.eval.video_size), int(cfg.eval.video_every)
+        )
+
+    def policy(obs):
+        return actor(obs)
+
+    trained = run_episodes(env, policy, episodes, str(cfg.eval.commands), int(cfg.seed), video)
+    nan_resets = env.nan_resets
+    energy = actor_energy(actor, counter, env, OmegaConf.to_container(cfg.energy, resolve=True))
+    if counter is not None:
+        counter.close()
+
+    def still(obs):
+        return torch.zeros(obs.batch_size[0], env.num_actions)
+
+    env.rng = np.random.default_rng(int(cfg.seed))  # same command draws as the trained policy's episodes
+    standing = run_episodes(env, still, episodes, str(cfg.eval.commands), int(cfg.seed))
+    env.close()
+
+    metrics = {**trained.summary(), "max_episode_length": float(env.max_episode_length), **energy}
+    ref = standing.summary("standing_")
+    metrics.update({k: ref[k] for k in ("standing_lin_vel_error", "standing_ang_vel_error")})
+    metrics["nan_resets"] = float(nan_resets)
+    out = tracker.output_dir
+    out.mkdir(parents=True, exist_ok=True)
+    csv_path = out / "episodes.csv"
+    write_csv(csv_path, {"trained": trained, "standing": standing})
+    tracker.log_artifact(csv_path)
+    if video is not None:
+        vid = video.save(out / f"episode.{cfg.eval.video_format}", 1.0 / (env.dt * int(cfg.eval.video_every)))
+        tracker.log_artifact(vid, "videos")
+    tracker.log_metrics(metrics)
+    tracker.set_tags({"spikevla.policy": meta["policy"]["name"], "spikevla.checkpoint": str(cfg.checkpoint)})
+    log.info("eval go2 %s: %s", cfg.checkpoint, {k: round(v, 4) for k, v in metrics.items()})
+    return metrics
