@@ -1,0 +1,93 @@
+"""`spikevla eval embedded|rxr` through the real CLI: outputs, MLflow metrics, resume, errors, the Done-when numbers."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from mlflow.tracking import MlflowClient
+
+from tests.conftest import run_cli
+
+CONTRACT = {"ne", "os", "sr", "spl", "ndtw", "sdtw", "path_length", "steps", "episodes"}
+
+
+def _metrics(uri: str) -> dict[str, float]:
+    client = MlflowClient(uri)
+    exp = client.get_experiment_by_name("spikevla-eval-vln")
+    (run,) = client.search_runs([exp.experiment_id])
+    return dict(run.data.metrics), run
+
+
+def test_eval_embedded_oracle_outputs_and_resume(
+    cli_overrides: list[str], tmp_path: Path, mlflow_uri: str
+) -> None:
+    args = ["eval", "embedded", "agent=oracle", "eval.episodes=3", "eval.progress=false", *cli_overrides]
+    assert run_cli(args) == 0
+    run_dir = tmp_path / "run"
+    lines = (run_dir / "episodes.jsonl").read_text().splitlines()
+    assert len(lines) == 3
+    stats = json.loads((run_dir / "stats_oracle_val_unseen.json").read_text())
+    assert CONTRACT <= set(stats) and stats["episodes"] == 3 and stats["sr"] == 1.0
+    metrics, run = _metrics(mlflow_uri)
+    assert CONTRACT <= set(metrics) and metrics["sr"] == 1.0
+    arts = {a.path for a in MlflowClient(mlflow_uri).list_artifacts(run.info.run_id)}
+    assert {"episodes.jsonl", "trajectories.png", "stats_oracle_val_unseen.json"} <= arts
+    assert any(a.endswith((".mp4", ".gif")) for a in arts)
+    # same output dir, more episodes: the 3 done are reused, 2 added, none duplicated
+    assert (
+        run_cli([*args[: -len(cli_overrides) - 2], "eval.episodes=5", "eval.progress=false", *cli_overrides])
+        == 0
+    )
+    ids = [json.loads(x)["episode_id"] for x in (run_dir / "episodes.jsonl").read_text().splitlines()]
+    assert (
+        len(ids) == 5 and len(set(ids)) == 5 and lines[0].startswith(json.dumps({"episode_id": ids[0]})[:-1])
+    )
+
+
+@pytest.mark.parametrize(
+    ("override", "message"),
+    [
+        ("benchmark.split=val_nope", "benchmark.split=val_nope"),
+        ("backend.mode=flying", "backend.mode=flying"),
+        ("metrics.dtw=approx", "metrics.dtw=approx"),
+        ("benchmark.data_dir=/nonexistent/R2R", "benchmark.data_dir=/nonexistent/R2R"),
+    ],
+)
+def test_bad_input_is_one_line_exit_2(cli_overrides, capsys, override: str, message: str) -> None:
+    bench = "r2r" if "data_dir" in override else "embedded"
+    assert run_cli(["eval", bench, override, "eval.episodes=1", "eval.progress=false", *cli_overrides]) == 2
+    err = capsys.readouterr().err
+    lines = [x for x in err.splitlines() if "error:" in x]  # MLflow's own INFO lines may precede it
+    assert len(lines) == 1 and message in lines[0] and "Traceback" not in err
+
+
+def test_rxr_format_runs_on_the_embedded_backend(cli_overrides, tmp_path: Path) -> None:
+    from spikevla_cli.vln.benchmark import PROJECT_ROOT
+    from spikevla_cli.vln.dataset import load_r2r, write_rxr
+
+    src = PROJECT_ROOT / "data" / "vln" / "embedded"
+    eps, _ = load_r2r(src, "val_unseen")
+    for i, e in enumerate(eps[:4]):
+        e.instruction = {**e.instruction, "language": ["en-US", "hi-IN"][i % 2], "instruction_id": i}
+    write_rxr(tmp_path / "rxr", "val_unseen", "guide", eps[:4])
+    args = ["eval", "rxr", f"benchmark.data_dir={tmp_path / 'rxr'}", f"benchmark.scenes_dir={src / 'scenes'}",
+            "backend=embedded", "eval.progress=false", *cli_overrides]  # fmt: skip
+    assert run_cli(args) == 0
+    assert len((tmp_path / "run" / "episodes.jsonl").read_text().splitlines()) == 2  # en-US + en-IN only
+
+
+def test_done_when_oracle_vs_baselines_on_val_unseen(cli_overrides, tmp_path: Path, mlflow_uri: str) -> None:
+    """Issue #4 Done-when: oracle SR >= 0.95, SPL >= 0.9, nDTW >= 0.8 on >= 50 val_unseen episodes; baselines far below."""
+    results = {}
+    for agent in ("oracle", "forward", "random"):
+        over = [f"tracking.uri={mlflow_uri}", f"hydra.run.dir={tmp_path / agent}"]
+        assert run_cli(["eval", "embedded", f"agent={agent}", "backend.render=false", "eval.plot_episodes=0",
+                        "eval.progress=false", *over]) == 0  # fmt: skip
+        results[agent] = json.loads((tmp_path / agent / f"stats_{agent}_val_unseen.json").read_text())
+    o = results["oracle"]
+    assert o["episodes"] >= 50 and o["sr"] >= 0.95 and o["spl"] >= 0.9 and o["ndtw"] >= 0.8
+    for b in ("forward", "random"):
+        assert results[b]["sr"] < 0.3 * o["sr"] and results[b]["spl"] < 0.3 * o["spl"]
+        assert results[b]["ndtw"] < o["ndtw"] - 0.3

@@ -1,0 +1,90 @@
+"""Resumable JSONL: no episode duplicated or lost across reruns, torn lines and a real kill -9."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from spikevla_cli.agents.baselines import OracleAgent, RandomAgent
+from spikevla_cli.vln.dataset import load_r2r
+from spikevla_cli.vln.evaluator import evaluate, read_done
+from spikevla_cli.vln.sim import DiscreteSim, SimConfig
+
+REQUIRED = {"episode_id", "agent_path", "actions", "ne", "oracle_success", "success", "spl", "ndtw", "sdtw",
+            "path_length", "steps", "geodesic_distance", "reference_locations"}  # fmt: skip
+
+
+def _setup(bench: Path):
+    eps, _ = load_r2r(bench, "train") if (bench / "train").is_dir() else load_r2r(bench, "val_unseen")
+    return eps, DiscreteSim(bench / "scenes", SimConfig(render=False))
+
+
+def test_records_hold_what_recomputes_spl(tiny_bench: Path, tmp_path: Path) -> None:
+    eps, sim = _setup(tiny_bench)
+    recs, _ = evaluate(sim, OracleAgent(), eps, tmp_path / "e.jsonl", progress=False)
+    lines = (tmp_path / "e.jsonl").read_text().splitlines()
+    assert len(lines) == len(eps)
+    for line, ep in zip(lines, eps, strict=True):
+        r = json.loads(line)
+        assert REQUIRED <= set(r) and r["episode_id"] == ep.episode_id
+        assert r["reference_locations"] == ep.gt_locations
+        assert r["spl"] == pytest.approx(
+            r["success"] * r["geodesic_distance"] / max(r["geodesic_distance"], r["path_length"])
+        )
+        assert r["success"] == 1.0
+
+
+def test_resume_skips_done_and_cuts_a_torn_line(tiny_bench: Path, tmp_path: Path) -> None:
+    eps, sim = _setup(tiny_bench)
+    out = tmp_path / "e.jsonl"
+    full, _ = evaluate(sim, RandomAgent(seed=3), eps, tmp_path / "ref.jsonl", progress=False)
+    evaluate(sim, RandomAgent(seed=3), eps[:2], out, progress=False)
+    with open(out, "a") as f:
+        f.write('{"episode_id": "99", "trunc')  # a write torn by kill -9
+    assert list(read_done(out)) == [eps[0].episode_id, eps[1].episode_id]
+    assert out.read_text().endswith("\n")
+    recs, _ = evaluate(sim, RandomAgent(seed=3), eps, out, progress=False)
+    ids = [json.loads(line)["episode_id"] for line in out.read_text().splitlines()]
+    assert ids == [e.episode_id for e in eps]  # once each, in order
+    assert [r["actions"] for r in recs] == [r["actions"] for r in full]  # resumed episodes reproduce exactly
+    evaluate(sim, RandomAgent(seed=3), eps, out, resume=False, progress=False)
+    assert len(out.read_text().splitlines()) == len(eps)
+
+
+_CHILD = """
+import sys, time
+from spikevla_cli.agents.baselines import OracleAgent
+from spikevla_cli.vln.dataset import load_r2r
+from spikevla_cli.vln.evaluator import evaluate
+from spikevla_cli.vln.sim import DiscreteSim, SimConfig
+eps, _ = load_r2r(sys.argv[1], "train")
+class Slow(OracleAgent):
+    def act(self, obs):
+        time.sleep(float(sys.argv[3]))
+        return super().act(obs)
+evaluate(DiscreteSim(sys.argv[1] + "/scenes", SimConfig(render=False)), Slow(), eps, sys.argv[2], progress=False)
+"""
+
+
+def test_kill_9_then_resume_loses_and_duplicates_nothing(tiny_bench: Path, tmp_path: Path) -> None:
+    out = tmp_path / "e.jsonl"
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[2])}
+    proc = subprocess.Popen([sys.executable, "-c", _CHILD, str(tiny_bench), str(out), "0.01"], env=env)
+    deadline = time.time() + 60
+    while time.time() < deadline and (not out.exists() or len(out.read_bytes().splitlines()) < 1):
+        time.sleep(0.05)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    eps, sim = _setup(tiny_bench)
+    n_before = len(read_done(out))
+    assert 1 <= n_before < len(eps)
+    evaluate(sim, OracleAgent(), eps, out, progress=False)
+    ids = [json.loads(line)["episode_id"] for line in out.read_text().splitlines()]
+    assert sorted(ids) == sorted(e.episode_id for e in eps) and len(ids) == len(set(ids))
