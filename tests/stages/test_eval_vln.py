@@ -29,9 +29,9 @@ def test_eval_embedded_oracle_outputs_and_resume(
     lines = (run_dir / "episodes.jsonl").read_text().splitlines()
     assert len(lines) == 3
     stats = json.loads((run_dir / "stats_oracle_val_unseen.json").read_text())
-    assert CONTRACT <= set(stats) and stats["episodes"] == 3 and stats["sr"] == 1.0
+    assert set(stats) >= CONTRACT and stats["episodes"] == 3 and stats["sr"] == 1.0
     metrics, run = _metrics(mlflow_uri)
-    assert CONTRACT <= set(metrics) and metrics["sr"] == 1.0
+    assert set(metrics) >= CONTRACT and metrics["sr"] == 1.0
     arts = {a.path for a in MlflowClient(mlflow_uri).list_artifacts(run.info.run_id)}
     assert {"episodes.jsonl", "trajectories.png", "stats_oracle_val_unseen.json"} <= arts
     assert any(a.endswith((".mp4", ".gif")) for a in arts)

@@ -33,7 +33,7 @@ def test_records_hold_what_recomputes_spl(tiny_bench: Path, tmp_path: Path) -> N
     assert len(lines) == len(eps)
     for line, ep in zip(lines, eps, strict=True):
         r = json.loads(line)
-        assert REQUIRED <= set(r) and r["episode_id"] == ep.episode_id
+        assert set(r) >= REQUIRED and r["episode_id"] == ep.episode_id
         assert r["reference_locations"] == ep.gt_locations
         assert r["spl"] == pytest.approx(
             r["success"] * r["geodesic_distance"] / max(r["geodesic_distance"], r["path_length"])
