@@ -33,11 +33,11 @@ def _houses(records: list[dict], scenes_dir) -> dict:
 
 
 def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
-    episodes, scenes_dir = load_benchmark(cfg.benchmark)
-    episodes = select(episodes, cfg.eval.episodes)
+    bench = load_benchmark(cfg.benchmark)
+    episodes, scenes_dir = select(bench.episodes, cfg.eval.episodes), bench.scenes_dir
     metrics_kw = metrics_kwargs(cfg)
     agent = build_agent(cfg.agent)
-    env = make_env(cfg, scenes_dir)
+    env = make_env(cfg, bench, episodes)
     out = tracker.output_dir / "episodes.jsonl"
     try:
         records, videos = evaluate(

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import logging
 import math
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -43,8 +44,15 @@ def embedded_data_dir(bench: DictConfig) -> Path:
     return cache
 
 
-def load_benchmark(bench: DictConfig) -> tuple[list[VLNEpisode], Path]:
-    """Episodes of ``benchmark.split`` (gt attached) and the scenes directory."""
+@dataclass
+class Benchmark:
+    episodes: list[VLNEpisode]  # the split's episodes, gt attached
+    scenes_dir: Path
+    data_dir: Path  # holds {split}/ folders
+
+
+def load_benchmark(bench: DictConfig) -> Benchmark:
+    """Episodes of ``benchmark.split`` (gt attached), the scenes directory and the data directory."""
     split = str(bench.split)
     if split not in SPLITS:
         raise SpikevlaError(f"benchmark.split={split}: unknown split (choose from {', '.join(SPLITS)})")
@@ -59,7 +67,7 @@ def load_benchmark(bench: DictConfig) -> tuple[list[VLNEpisode], Path]:
     scenes = resolve_path(bench.scenes_dir) if bench.get("scenes_dir") else data_dir / "scenes"
     if not episodes:
         raise SpikevlaError(f"benchmark.split={split}: no episodes in {data_dir} after role/language filters")
-    return episodes, scenes
+    return Benchmark(episodes, scenes, data_dir)
 
 
 def select(episodes: list[VLNEpisode], limit: Any) -> list[VLNEpisode]:
@@ -90,8 +98,9 @@ def sim_config(cfg: DictConfig):
     )
 
 
-def make_env(cfg: DictConfig, scenes_dir: Path):
+def make_env(cfg: DictConfig, bench: Benchmark, episodes: list[VLNEpisode] | None = None):
     """The backend named by ``backend.name`` (embedded | habitat) in ``backend.mode`` (discrete | legged)."""
+    scenes_dir = bench.scenes_dir
     be = cfg.backend
     name, mode = str(be.name), str(be.get("mode", "discrete"))
     if name == "embedded":
@@ -111,7 +120,7 @@ def make_env(cfg: DictConfig, scenes_dir: Path):
             )
         from spikevla_cli.vln.habitat_adapter import HabitatEnv
 
-        return HabitatEnv(cfg, scenes_dir)
+        return HabitatEnv(cfg, scenes_dir, episodes or bench.episodes, bench.data_dir)
     raise SpikevlaError(f"backend={name}: choose embedded or habitat")
 
 
