@@ -10,7 +10,7 @@ algorithm:                      # rsl_rl PPO defaults unless noted (legged_gym /
   learning_rate: 1.0e-3
   schedule: adaptive
   desired_kl: 0.01
-  entropy_coef: 0.01
+  entropy_coef: 0.001            # mujoco_playground rsl_rl Go1 joystick config; 0.01 kept the std at 1.0 here
   num_learning_epochs: 5
   num_mini_batches: 4
   clip_param: 0.2

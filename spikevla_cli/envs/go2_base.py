@@ -199,6 +199,7 @@ class BatchedPhysics:
             for i in range(self.num_envs):
                 m = self.models[self.model_of_env[i]]
                 mujoco.mj_setState(m, d, self.state[i], _STATE)
+                d.qacc_warmstart[:] = 0.0  # as rollout: no solver warm start carried between control steps
                 d.ctrl[:] = ctrl[i]
                 for _ in range(nstep):
                     mujoco.mj_step(m, d)

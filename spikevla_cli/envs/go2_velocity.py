@@ -200,9 +200,13 @@ class Go2VelocityEnv(VecEnv):
         target = self.q_home + float(self.cfg["action_scale"]) * a
         ctrl = np.empty((self.num_envs, self.model.nu))
         ctrl[:, self.act_idx] = target
+        t_expected = self.physics.state[:, 0] + self.substeps * self.model.opt.timestep
         self.physics.step(ctrl, self.substeps)
 
+        # MuJoCo itself resets a diverged mjData (qpos0, time 0) with a warning, so a clock that did not advance
+        # by the substeps also marks a NaN/inf step, as do non-finite or exploding states.
         bad = ~np.isfinite(self.physics.state).all(axis=1) | (np.abs(self.physics.qvel) > 1e3).any(axis=1)
+        bad |= np.abs(self.physics.state[:, 0] - t_expected) > 1e-6
         if bad.any():  # unstable physics: reset those envs, count, never crash the run
             self.nan_resets += int(bad.sum())
             self.physics.state[bad] = 0.0

@@ -71,6 +71,10 @@ class PopulationEncoder(nn.Module):
             centres, spacing = torch.tensor([(lo + hi) / 2]), hi - lo
         else:
             centres, spacing = torch.linspace(lo, hi, self.pop_dim), (hi - lo) / (self.pop_dim - 1)
+        if spacing <= 0 or float(sigma_init) <= 0:
+            raise SpikevlaError(
+                f"policy.sigma_init={sigma_init}, policy.mean_range={list(mean_range)}: need width > 0"
+            )
         self.mu = nn.Parameter(centres.repeat(self.in_dim, 1))  # (D, P)
         self.log_sigma = nn.Parameter(torch.full((self.in_dim, self.pop_dim), math.log(sigma_init * spacing)))
         self._fn = KERNELS[kernel]

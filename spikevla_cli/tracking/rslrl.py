@@ -30,7 +30,7 @@ def mlflow_tag(tag: str, prefix: str = "train/") -> str | None:
         return None
     tag = tag.strip("/")
     head, _, rest = tag.partition("/")
-    if head == "Episode":  # extras without a "/" in their key
+    if head in ("Episode", "Train"):  # extras without a "/" in their key; rsl_rl's own Train/ namespace
         tag = rest
     elif rest:
         tag = f"{head.lower()}/{rest}"

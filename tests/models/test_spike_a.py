@@ -1,0 +1,70 @@
+"""Spike-A actor: single-step == multi-step, surrogate gradients reach every layer, rsl_rl model surface."""
+
+from __future__ import annotations
+
+import pytest
+import torch
+from tensordict import TensorDict
+
+from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.models.spike_a import SpikeAModel, SpikingActor, SpikingNeuron
+
+
+@pytest.mark.parametrize("neuron", ["if", "lif", "clif"])
+def test_single_step_equals_multi_step(neuron: str) -> None:
+    torch.manual_seed(0)
+    actor = SpikingActor(48, 12, [64, 32], timesteps=4, pop_dim=5, neuron=neuron)
+    x = torch.randn(16, 48) * 2
+    torch.testing.assert_close(actor(x), actor.forward_stepwise(x))
+
+
+def test_neuron_dynamics_by_hand() -> None:
+    i = torch.tensor([[0.3], [0.3], [0.3]]).unsqueeze(-1)  # (T=3, B=1, N=1)
+    # IF soft reset, th 0.5: v=.3, .6* -> .1, .4 -> spikes 0 1 0
+    assert SpikingNeuron("if", threshold=0.5)(i).flatten().tolist() == [0, 1, 0]
+    # CLIF: c=.3,.45,.525; v=.3, .225+.45=.675* , 0+.525*  -> 0 1 1
+    assert SpikingNeuron("clif")(i).flatten().tolist() == [0, 1, 1]
+
+
+def test_surrogate_gradient_reaches_every_layer() -> None:
+    torch.manual_seed(0)
+    actor = SpikingActor(48, 12, [128, 128], timesteps=3, pop_dim=5)
+    loss = actor(torch.randn(64, 48) * 2).pow(2).sum()
+    loss.backward()
+    for name, p in actor.named_parameters():
+        assert p.grad is not None and p.grad.abs().sum() > 0, name
+
+
+def test_state_resets_every_call() -> None:
+    actor = SpikingActor(8, 2, [16], timesteps=3)
+    x = torch.randn(4, 8)
+    torch.testing.assert_close(actor(x), actor(x))
+
+
+def test_rsl_rl_model_surface() -> None:
+    obs = TensorDict({"actor": torch.randn(5, 48)}, batch_size=[5])
+    dist = {"class_name": "GaussianDistribution", "init_std": 1.0, "std_type": "scalar"}
+    model = SpikeAModel(
+        obs, {"actor": ["actor"]}, "actor", 12, [128, 128], True, dist, timesteps=3, pop_dim=5
+    )
+    mean = model(obs)
+    sample = model(obs, stochastic_output=True)
+    assert mean.shape == sample.shape == (5, 12)
+    assert model.get_output_log_prob(sample).shape == (5,)
+    assert isinstance(model.mlp, SpikingActor)
+    n_params = sum(p.numel() for p in model.parameters())
+    assert 40_000 < n_params < 70_000  # 240->128->128->120 + encoder mu/sigma + decoder + std
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"timesteps": 0}, "policy.timesteps=0"),
+        ({"pop_dim": 0}, "policy.pop_dim=0"),
+        ({"kernel": "cosine"}, "policy.kernel=cosine"),
+        ({"neuron": "hh"}, "policy.neuron=hh"),
+    ],
+)
+def test_bad_config_is_one_line_error(kwargs: dict, match: str) -> None:
+    with pytest.raises(SpikevlaError, match=match):
+        SpikingActor(48, 12, [128, 128], **kwargs)

@@ -1,0 +1,107 @@
+"""`spikevla train-policy`: a few PPO iterations on few envs write MLflow metrics and resumable checkpoints."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import torch
+from mlflow.tracking import MlflowClient
+
+from spikevla_cli.tracking.rslrl import mlflow_tag
+from tests.conftest import run_cli
+
+TINY = [
+    "train.iterations=2",
+    "train.num_steps_per_env=8",
+    "train.save_interval=1",
+    "env.num_envs=4",
+    "env.nthread=1",
+    "env.episode_length_s=0.1",  # 5-step episodes so per-episode reward terms are logged
+    "policy.actor_dims=[16,16]",
+    "policy.critic_dims=[32]",
+]
+
+
+def _rundir(overrides: list[str], tmp_path: Path, name: str) -> list[str]:
+    """The same overrides with the Hydra run dir moved to tmp_path/name."""
+    return [f"hydra.run.dir={tmp_path / name}" if o.startswith("hydra.run.dir=") else o for o in overrides]
+
+
+def _runs(uri: str):
+    client = MlflowClient(uri)
+    exp = client.get_experiment_by_name("spikevla-train-policy")
+    return client, client.search_runs([exp.experiment_id], order_by=["attributes.start_time ASC"])
+
+
+def test_mlflow_tag_mapping() -> None:
+    assert mlflow_tag("Train/mean_reward") == "train/mean_reward"
+    assert mlflow_tag("Loss/value") == "train/loss/value"
+    assert mlflow_tag("reward/tracking_lin_vel") == "train/reward/tracking_lin_vel"
+    assert mlflow_tag("Episode/foo") == "train/foo"
+    assert mlflow_tag("Train/mean_reward/time") is None
+
+
+@pytest.mark.parametrize("policy", ["spike_a", "ann"])
+def test_few_iterations_log_metrics_and_resume(
+    policy: str, cli_overrides: list[str], mlflow_uri: str, tmp_path: Path
+):
+    assert run_cli(["train-policy", f"policy={policy}", *TINY, *cli_overrides]) == 0
+    client, runs = _runs(mlflow_uri)
+    run = runs[0]
+    assert run.info.status == "FINISHED"
+    m = run.data.metrics
+    for key in ("train/mean_reward", "train/mean_episode_length", "train/loss/surrogate", "train/perf/collection_time",
+                "train/reward/tracking_lin_vel", "train/reward/orientation", "train/metrics/lin_vel_error"):  # fmt: skip
+        assert key in m, key
+    hist = client.get_metric_history(run.info.run_id, "train/loss/value")
+    assert sorted(h.step for h in hist) == [0, 1]
+    ckpt_dir = tmp_path / "run" / "checkpoints"
+    last = ckpt_dir / "last.pt"
+    ckpt = torch.load(last, weights_only=True)
+    assert ckpt["iter"] == 1 and ckpt["infos"]["spikevla"]["policy"]["name"] == policy
+    assert last.stat().st_size < 5 * 2**20
+
+    resumed = _rundir(cli_overrides, tmp_path, "run2")
+    assert run_cli(["train-policy", f"policy={policy}", *TINY, f"train.resume={last}", *resumed]) == 0
+    ckpt2 = torch.load(tmp_path / "run2" / "checkpoints" / "last.pt", weights_only=True)
+    assert ckpt2["iter"] == 3  # counter continues: iterations 2 and 3
+    _, runs = _runs(mlflow_uri)
+    steps = {h.step for h in client.get_metric_history(runs[-1].info.run_id, "train/loss/value")}
+    assert steps == {2, 3}
+
+
+@pytest.mark.parametrize(
+    "bad",
+    ["policy.kernel=mexican_hat", "policy.timesteps=0", "policy.pop_dim=0", "train.iterations=0"],
+)
+def test_bad_input_exits_2(bad: str, cli_overrides: list[str], capsys) -> None:
+    assert run_cli(["train-policy", *TINY, bad, *cli_overrides]) == 2
+    err = capsys.readouterr().err
+    last = err.strip().splitlines()[-1]  # (mlflow's own INFO lines may precede it)
+    assert last.startswith("spikevla train-policy: error:") and bad.split("=")[0] in last
+    assert "Traceback" not in err
+
+
+def test_resume_from_wrong_architecture_or_non_checkpoint(cli_overrides: list[str], tmp_path: Path) -> None:
+    assert run_cli(["train-policy", *TINY, *cli_overrides]) == 0
+    last = tmp_path / "run" / "checkpoints" / "last.pt"
+    other = _rundir(cli_overrides, tmp_path, "run3")
+    assert run_cli(["train-policy", *TINY, "policy.actor_dims=[32,16]", f"train.resume={last}", *other]) == 2
+    junk = tmp_path / "junk.pt"
+    junk.write_text("not a checkpoint")
+    assert run_cli(["train-policy", *TINY, f"train.resume={junk}", *other]) == 2
+
+
+def test_ctrl_c_saves_checkpoint_and_marks_killed(cli_overrides: list[str], mlflow_uri: str, tmp_path: Path,
+                                                   monkeypatch) -> None:  # fmt: skip
+    from rsl_rl.runners import OnPolicyRunner
+
+    def interrupted_learn(self, *args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(OnPolicyRunner, "learn", interrupted_learn)
+    assert run_cli(["train-policy", *TINY, *cli_overrides]) == 130
+    assert (tmp_path / "run" / "checkpoints" / "interrupted.pt").is_file()
+    _, runs = _runs(mlflow_uri)
+    assert runs[0].info.status == "KILLED"
