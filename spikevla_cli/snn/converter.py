@@ -72,7 +72,7 @@ class ConversionConfig:
     percentile: float = 99.9
     granularity: str = "per_channel"
     max_samples: int = 2**20
-    product_mode: str = "expand"  # expand | telescoped (same numbers; telescoped does 1 matmul per step)
+    product_mode: str = "telescoped"  # telescoped | expand (same numbers; expand: 3 matmuls per step)
     quantizer: str = "mt"  # mt | identity (exactness checks only)
     allow_unconverted: list[str] = field(default_factory=list)  # aten op names allowed outside units
 

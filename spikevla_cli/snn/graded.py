@@ -42,24 +42,30 @@ class GradedUnit(nn.Module):
             return tc.fold(tc.encode_from_means(tc.unfold(fc, ctx)))
 
 
-def product_wire(a: torch.Tensor, b: torch.Tensor, mode: str = "expand") -> torch.Tensor:
+def product_wire(
+    a: torch.Tensor, b: torch.Tensor, mode: str = "telescoped", zero_bias: bool = False
+) -> torch.Tensor:
     """Output wire of the differential product unit for matmul a @ b.
 
     Args:
         a: wire (T+1, B, ..., N, K); b: wire (T+1, B, ..., K, M) (bias in slot 0, increments after).
         mode: "expand" evaluates the event-driven three-term update per step (batched over t);
-            "telescoped" evaluates t * (P[t] - P[t-1]) with P[t] = c_a[t] @ c_b[t] (one matmul per slot).
-            Both are the same numbers up to rounding; tests check it.
+            "telescoped" evaluates t * (P[t] - P[t-1]) with P[t] = c_a[t] @ c_b[t] (one matmul per step).
+            Both give the same numbers up to rounding (tests check it); telescoped is ~3x cheaper.
+        zero_bias: both operands are neuron outputs (slot 0 is exactly 0), which skips the bias terms.
     Returns:
         Wire (T+1, B, ..., N, M): bias c_a[0] @ c_b[0], increments as above.
     """
     ca = tc.running_means(a)
     cb = tc.running_means(b)
     if mode == "telescoped":
+        if zero_bias:  # P[0] = 0: one matmul fewer
+            p = torch.matmul(ca[1:], cb[1:])
+            return tc.encode_from_means(p, bias=torch.zeros_like(p[0]))
         return tc.encode_from_means(torch.matmul(ca, cb))
     if mode != "expand":
         raise ValueError(f"snn.product_mode={mode}: expected expand or telescoped")
-    da, db = a[1:] - a[:1], b[1:] - b[:1]
+    da, db = (a[1:], b[1:]) if zero_bias else (a[1:] - a[:1], b[1:] - b[:1])
     t = tc.step_index(a.shape[0] - 1, a, a.dim() - 1)
     bias = torch.matmul(ca[:1], cb[:1])
     inc = torch.matmul(da, cb[:-1]) + torch.matmul(ca[:-1], db) + torch.matmul(da / t, db)

@@ -79,10 +79,24 @@ class SpikingLinear(_Recorder):
         if ctx is None:
             return self.layer(z)
         with inside_unit():
-            y = self.layer(z)
+            y = self._linear_on_spikes(z, ctx) if isinstance(self.layer, nn.Linear) else self.layer(z)
             if ctx.record:
                 self._record(tc.unfold(z, ctx), y, ctx)
         return y
+
+    def _linear_on_spikes(self, z: torch.Tensor, ctx: tc.TimeContext) -> torch.Tensor:
+        """W z + b for all slots; slot 0 (bias pass, spikes are 0 there) is just b, so it is not multiplied."""
+        lin = self.layer
+        rows = z.shape[0] // ctx.slots * math.prod(z.shape[1:-1])
+        z2d = z.reshape(-1, lin.in_features)
+        y2d = torch.empty(z2d.shape[0], lin.out_features, dtype=z.dtype, device=z.device)
+        if lin.bias is None:
+            y2d[:rows].zero_()
+            torch.mm(z2d[rows:], lin.weight.t(), out=y2d[rows:])
+        else:
+            y2d[:rows] = lin.bias
+            torch.addmm(lin.bias, z2d[rows:], lin.weight.t(), out=y2d[rows:])
+        return y2d.view(*z.shape[:-1], lin.out_features)
 
     def _record(self, z: torch.Tensor, y: torch.Tensor, ctx: tc.TimeContext) -> None:
         b = ctx.batch
@@ -120,7 +134,7 @@ class SpikingMatMul(_Recorder):
 
     kind = "matmul"
 
-    def __init__(self, neuron_a: DiffNeuron, neuron_b: DiffNeuron, mode: str = "expand") -> None:
+    def __init__(self, neuron_a: DiffNeuron, neuron_b: DiffNeuron, mode: str = "telescoped") -> None:
         super().__init__()
         self.neuron_a = neuron_a
         self.neuron_b = neuron_b
@@ -133,7 +147,7 @@ class SpikingMatMul(_Recorder):
             return torch.matmul(za, zb)
         with inside_unit():
             ua, ub = tc.unfold(za, ctx), tc.unfold(zb, ctx)
-            out = product_wire(ua, ub, self.mode)
+            out = product_wire(ua, ub, self.mode, zero_bias=True)  # operands are spikes: slot 0 is 0
             if ctx.record:
                 self._record(ua, ub, ctx)
             return tc.fold(out).to(a.dtype)

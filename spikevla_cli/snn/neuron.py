@@ -32,16 +32,17 @@ _SIGN_EXP_MASK = -8388608  # int32 0xFF800000: sign bit + 8 exponent bits of an 
 FIRE_FRACTION = 0.75  # a level L fires once |u| >= 0.75 L (DCGS MTH neurons; rounds to the nearest level)
 
 
-def mt_quantize_(r: torch.Tensor, num_levels: int) -> torch.Tensor:
-    """In place: r (float32, in units of 0.75*theta) -> sign(r) * 2^floor(log2|r|), clipped to 1, 0 below 2^-(n-1).
+def mt_quantize_(r: torch.Tensor, num_levels: int, out: torch.Tensor | None = None) -> torch.Tensor:
+    """r (float32, in units of 0.75*theta) -> sign(r) * 2^floor(log2|r|), clipped to 1, 0 below 2^-(n-1).
 
-    The returned p is the fired level divided by theta; the spike is theta * p.
+    Written into ``out`` (default: in place). The returned p is the fired level divided by theta.
     """
+    out = r if out is None else out
     floor = 2.0 ** -(num_levels - 1)
     # hardshrink zeroes |r| <= lambda; lambda just below the smallest level keeps |r| == floor firing.
-    r.copy_(torch.nn.functional.hardshrink(r, floor * (1 - 2**-20)))
-    r.view(torch.int32).bitwise_and_(_SIGN_EXP_MASK)
-    return r.clamp_(-1.0, 1.0)
+    torch.ops.aten.hardshrink.out(r, floor * (1 - 2**-20), out=out)
+    out.view(torch.int32).bitwise_and_(_SIGN_EXP_MASK)
+    return out.clamp_(-1.0, 1.0)
 
 
 def mt_spike_train(s: torch.Tensor, theta: torch.Tensor, num_levels: int) -> torch.Tensor:
@@ -49,28 +50,35 @@ def mt_spike_train(s: torch.Tensor, theta: torch.Tensor, num_levels: int) -> tor
 
     Args:
         s: input wire, shape (T+1, B, ...); s[0] is the bias, s[t] - s[0] the increments.
-        theta: thresholds broadcastable to s[0] (per tensor or per channel), > 0.
+        theta: thresholds broadcastable to one slot s[0] (per tensor or per channel), > 0.
         num_levels: n >= 1 levels theta/2^k.
     Returns:
         Output wire (T+1, B, ...) with bias 0 and the graded spikes theta*z[t] at t >= 1 (float32).
+
+    Loop form (normalised by 0.75 theta): with v[t] = t * (c_in[t] - c_out[t]) the membrane after reset,
+    u[1] = b + d[1] and u[t] = d[t] + t/(t-1) * v[t-1]; p = MT(u); v[t] = u - p/0.75. Five passes per step.
     """
     s = s.float()
     steps = s.shape[0] - 1
-    c_in = tc.running_means(s)[1:]  # (T, B, ...)
-    inv = 1.0 / (FIRE_FRACTION * theta.float())
-    t = tc.step_index(steps, c_in, c_in.dim() - 1)
-    a = c_in * (t * inv)  # t * c_in[t], in units of 0.75 theta
-    z = torch.empty_like(a)
-    m = torch.zeros_like(a[0])  # c_out[t-1], in units of 0.75 theta
-    gain = 1.0 / FIRE_FRACTION  # a fired level p is a spike of theta * p = (p / 0.75) in these units
-    for i in range(steps):
-        step = i + 1
-        torch.sub(a[i], m, alpha=step, out=z[i])  # u[t] = t * (c_in[t] - c_out[t-1])
-        mt_quantize_(z[i], num_levels)
-        m.add_(z[i], alpha=gain / step)
+    theta = theta.float()
+    inv = 1.0 / (FIRE_FRACTION * theta)
     out = torch.empty_like(s)
     out[0].zero_()
-    torch.mul(z, theta.float(), out=out[1:])
+    s0inv = s[0] * inv
+    u = torch.empty_like(s[0])
+    v = torch.zeros_like(s[0])
+    gain = 1.0 / FIRE_FRACTION  # a fired level p is a spike theta * p = p / 0.75 in these units
+    for i in range(steps):  # all ops on one slot at a time: it stays in cache
+        step = i + 1
+        if step == 1:
+            torch.mul(s[1], inv, out=u)  # b + d[1]: the bias enters as the initial state
+        else:
+            torch.mul(v, step / (step - 1), out=u)
+            u.sub_(s0inv).addcmul_(s[step], inv)
+        z = out[step]
+        mt_quantize_(u, num_levels, out=z)
+        torch.sub(u, z, alpha=gain, out=v)
+        z.mul_(theta)
     return out
 
 
@@ -139,7 +147,7 @@ class DiffNeuron(nn.Module):
             if self.quantizer == "identity":
                 out = identity_spike_train(s.float())
             else:
-                out = mt_spike_train(s, self.theta_for(s, time_major=True), self.num_levels)
+                out = mt_spike_train(s, self.theta_for(s[0], time_major=False), self.num_levels)
             out = tc.fold(out).to(x.dtype)
         self._cache = (x, x._version, out)
         return out

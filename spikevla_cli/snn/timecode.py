@@ -74,22 +74,34 @@ def step_index(steps: int, like: torch.Tensor, extra_dims: int) -> torch.Tensor:
 def running_means(s: torch.Tensor) -> torch.Tensor:
     """Decoded values c[0..T] of a wire s of shape (T+1, B, ...): c[0] = s[0], c[t] = c[t-1] + (s[t]-s[0])/t.
 
-    Returns (T+1, B, ...). Cost: a few elementwise passes and one cumsum, all over the folded batch.
+    Returns (T+1, B, ...). Computed slot by slot: two ops per step on one slot, which stays in cache, are
+    cheaper on CPU than whole-sequence passes (and torch.cumsum over a leading dim is strided).
     """
-    b = s[0]
-    t = step_index(s.shape[0] - 1, s, s.dim() - 1)
-    c = torch.cumsum((s[1:] - b) / t, dim=0) + b
-    return torch.cat([b.unsqueeze(0), c], dim=0)
+    c = torch.empty_like(s)
+    c[0] = s[0]
+    for t in range(1, s.shape[0]):
+        torch.add(c[t - 1], s[t], alpha=1.0 / t, out=c[t])
+        c[t].add_(s[0], alpha=-1.0 / t)
+    return c
 
 
-def encode_from_means(c: torch.Tensor) -> torch.Tensor:
+def encode_from_means(c: torch.Tensor, bias: torch.Tensor | None = None) -> torch.Tensor:
     """Inverse of :func:`running_means`: wire s with s[0] = c[0], s[t] = c[0] + t * (c[t] - c[t-1]).
 
     This is the graded unit's output rule (paper eq. graded_single: x[t] = t * (F(c[t]) - F(c[t-1]))), with
     F(c[0]) -- the unit's response to the bias pass -- carried as the bias of the next unit.
+    With ``bias`` given, ``c`` holds c[1..T] only and c[0] = ``bias`` (shape of one slot).
     """
-    t = step_index(c.shape[0] - 1, c, c.dim() - 1)
-    return torch.cat([c[:1], c[:1] + t * (c[1:] - c[:-1])], dim=0)
+    c0 = c[0] if bias is None else bias
+    rest = c[1:] if bias is None else c
+    out = torch.empty((rest.shape[0] + 1, *rest.shape[1:]), dtype=c.dtype, device=c.device)
+    out[0] = c0
+    for i in range(rest.shape[0]):
+        t = i + 1
+        prev = c0 if i == 0 else rest[i - 1]
+        torch.add(c0, rest[i], alpha=float(t), out=out[t])
+        out[t].add_(prev, alpha=-float(t))
+    return out
 
 
 def pulse_input(x: torch.Tensor, steps: int) -> torch.Tensor:

@@ -1,0 +1,1 @@
+"""spikevla_cli.snn"""
