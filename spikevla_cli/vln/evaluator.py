@@ -93,7 +93,7 @@ def run_episode(
         m.update(action, env.position)
         if frames is not None and "rgb" in obs:
             frames.append(obs["rgb"])
-        if action == 0:
+        if action == 0 or getattr(env, "episode_over", False):  # STOP, or the legged robot fell
             break
     rec = {"episode_id": ep.episode_id, "trajectory_id": ep.trajectory_id, "scene_id": ep.scene_id}
     rec.update(m.result())

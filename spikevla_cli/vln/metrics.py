@@ -159,6 +159,15 @@ AGGREGATE_KEYS = {
     "steps": "steps",
 }
 
+# optional per-episode keys -> aggregate names: energy of model agents, the legged backend's safety/tracking
+LEGGED_KEYS = {
+    "energy_j": "energy_j",
+    "fell": "fall_rate",
+    "collisions": "collisions",
+    "lin_vel_error": "lin_vel_error",
+    "ang_vel_error": "ang_vel_error",
+}
+
 
 def aggregate(results: Sequence[dict]) -> dict[str, float]:
     """Mean over episodes of every metric (VLN-CE ``stats_*.json``), under the contract names, plus ``episodes``.
@@ -167,8 +176,9 @@ def aggregate(results: Sequence[dict]) -> dict[str, float]:
     """
     out: dict[str, float] = {"episodes": float(len(results))}
     keys = dict(AGGREGATE_KEYS)
-    if any("energy_j" in r for r in results):
-        keys["energy_j"] = "energy_j"
+    for k, name in LEGGED_KEYS.items():  # model agents report energy_j, the legged backend these
+        if any(k in r for r in results):
+            keys[k] = name
     for k, name in keys.items():
         vals = np.array([float(r.get(k, math.nan)) for r in results], dtype=np.float64)
         ok = np.isfinite(vals)

@@ -1,0 +1,174 @@
+"""Locomotion controllers for the legged backend: velocity command -> 12 joint position targets at 50 Hz.
+
+The interface is deliberately small (:class:`Controller`): ``reset()``, ``__call__(state, cmd) -> targets`` and
+the PD gains / timing the controller was designed or trained for, which the legged simulator applies to the Go2's
+joint servos. Two implementations:
+
+* :class:`SpikeAController`: a ``train-policy`` checkpoint (Spike-A or ANN actor), loaded through the policy
+  stage's public API (``load_checkpoint``, ``build_actor``), fed the same 48-d observation its env used
+  (:mod:`spikevla_cli.envs.go2_constants` ``OBS_SLICES``), noise-free.
+* :class:`TrotController`: a scripted trot (open-loop foot trajectories + leg inverse kinematics), the fallback
+  while no trained checkpoint is available. Yaw comes from rotating the stance feet about the body centre.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+
+from spikevla_cli.errors import SpikevlaError
+
+HOME = np.array([0.0, 0.9, -1.8] * 4)  # menagerie go2.xml keyframe "home", policy order FL, FR, RL, RR
+HIPS = np.array(
+    [[0.1934, 0.142], [0.1934, -0.142], [-0.1934, 0.142], [-0.1934, -0.142]]
+)  # foot (x, y) at home
+THIGH_OFFSET = 0.0955  # go2.xml thigh body y offset from the hip (m), +left for left legs
+LINK = 0.213  # thigh and calf length (m), go2.xml
+
+
+@dataclass
+class RobotState:
+    """Proprioception in the base frame. ``q``/``qd``: (12,) policy joint order."""
+
+    lin_vel: np.ndarray  # (3,) m/s
+    ang_vel: np.ndarray  # (3,) rad/s
+    gravity: np.ndarray  # (3,) unit gravity direction
+    q: np.ndarray
+    qd: np.ndarray
+    t: float  # s since reset
+
+
+class Controller(Protocol):
+    kp: float
+    kd: float
+    timestep: float  # physics step (s)
+    substeps: int  # physics steps per control step
+
+    def reset(self) -> None: ...
+
+    def __call__(self, state: RobotState, cmd: np.ndarray) -> np.ndarray: ...
+
+
+class SpikeAController:
+    """A trained Go2 velocity policy; ``name`` is "spike_a" or "ann" from the checkpoint's metadata."""
+
+    def __init__(self, checkpoint: str | Path):
+        import torch
+        from tensordict import TensorDict
+
+        from spikevla_cli.envs import go2_constants as C
+        from spikevla_cli.stages.eval_go2 import build_actor
+        from spikevla_cli.stages.train_policy import load_checkpoint
+
+        ckpt = load_checkpoint(str(checkpoint))
+        meta = ckpt["infos"]["spikevla"]
+        env = meta["env"]
+        phys = env["physics"]
+        self.kp, self.kd = float(phys["kp"]), float(phys["kd"])
+        self.timestep, self.substeps = float(phys["timestep"]), int(phys["substeps"])
+        self.scale, self.clip = float(env["action_scale"]), float(env["action_clip"])
+        self.name = str(meta["policy"]["name"])
+        self._td, self._torch = TensorDict, torch
+
+        class _Shapes:  # what build_actor reads from an env: observation shapes and the action count
+            num_actions = C.NUM_JOINTS
+
+            @staticmethod
+            def get_observations():
+                return TensorDict({"actor": torch.zeros(1, C.ACTOR_OBS_DIM),
+                                   "critic": torch.zeros(1, C.CRITIC_OBS_DIM)}, batch_size=[1])  # fmt: skip
+
+        self.actor = build_actor(ckpt, _Shapes(), str(checkpoint))
+        self._critic_pad = torch.zeros(1, C.CRITIC_OBS_DIM)
+        self.reset()
+
+    def reset(self) -> None:
+        self.last = np.zeros(12)
+
+    def __call__(self, state: RobotState, cmd: np.ndarray) -> np.ndarray:
+        obs = np.concatenate(
+            [state.lin_vel, state.ang_vel, state.gravity, state.q - HOME, state.qd, self.last, cmd]
+        )
+        td = self._td({"actor": self._torch.as_tensor(obs[None], dtype=self._torch.float32),
+                       "critic": self._critic_pad}, batch_size=[1])  # fmt: skip
+        with self._torch.no_grad():
+            a = self.actor(td)[0].numpy().astype(np.float64)
+        a = np.clip(np.nan_to_num(a), -self.clip, self.clip)
+        self.last = a
+        return HOME + self.scale * a
+
+
+class TrotController:
+    """Scripted trot: diagonal pairs (FL+RR, FR+RL) alternate at ``freq`` Hz with duty 0.5.
+
+    Each stance foot moves opposite to the commanded body twist (``-(v + w x p)``), each swing foot returns
+    along a raised arc, and a two-link IK turns foot positions into hip/thigh/calf targets.
+    """
+
+    name = "scripted_trot"
+
+    # Defaults from a sweep in the open 12 x 12 m test house (kp 50..150, 2..3 Hz): kp 150 / kd 3 at 2 Hz, 8 cm lift,
+    # 25 cm trunk height walked 1.53 m of a commanded 2 m and turned 80 of 90 deg without falling.
+    def __init__(self, freq: float = 2.0, lift: float = 0.08, height: float = 0.25, kp: float = 150.0,
+                 kd: float = 3.0, timestep: float = 0.005, substeps: int = 4):  # fmt: skip
+        self.freq, self.lift, self.height = freq, lift, height
+        self.kp, self.kd, self.timestep, self.substeps = kp, kd, timestep, substeps
+        self.reset()
+
+    def reset(self) -> None:
+        self.t0 = None
+
+    def _ik(self, leg: int, x: float, y: float, z: float) -> tuple[float, float, float]:
+        """Foot (x, y, z) relative to the home foot point (z up) -> (hip, thigh, calf) in rad."""
+        side = 1.0 if leg in (0, 2) else -1.0
+        dy = y  # lateral foot shift -> hip roll around the body x axis
+        zz = -self.height + z
+        hip = math.atan2(dy, -zz) * 1.0
+        d_sag = math.hypot(zz, dy)  # leg length projected into the rotated sagittal plane
+        d = min(math.hypot(x, d_sag), 2 * LINK * 0.999)
+        calf = -math.acos(max(-1.0, min(1.0, (d * d - 2 * LINK * LINK) / (2 * LINK * LINK))))
+        thigh = math.atan2(-x, d_sag) - calf / 2
+        del side
+        return hip, thigh, calf
+
+    def __call__(self, state: RobotState, cmd: np.ndarray) -> np.ndarray:
+        vx, vy, wz = (float(c) for c in cmd)
+        if abs(vx) + abs(vy) + abs(wz) < 1e-6:
+            self.t0 = None
+            return HOME.copy()
+        if self.t0 is None:
+            self.t0 = state.t
+        phase = 2 * math.pi * self.freq * (state.t - self.t0)
+        half = 0.5 / self.freq  # stance duration (s)
+        out = np.empty(12)
+        for leg in range(4):
+            p = phase + (0.0 if leg in (0, 3) else math.pi)
+            s = math.sin(p)
+            u = (math.cos(p) + 1) / 2  # 1 -> 0 over stance/swing halves
+            px, py = HIPS[leg]
+            # stride vector of this foot over one stance: body twist seen from the foot
+            sx, sy = (vx - wz * py) * half, (vy + wz * px) * half
+            # stance (s < 0): foot from +stride/2 to -stride/2 under the hip; swing: back to the front, raised
+            k = 0.5 - u
+            z = self.lift * s if s > 0 else 0.0
+            out[3 * leg : 3 * leg + 3] = self._ik(leg, k * sx, k * sy, z)
+        return out
+
+
+def make_controller(kind: str, checkpoint: str | Path | None) -> Controller:
+    """``kind``: spike_a (needs the checkpoint) | scripted | auto (spike_a when the checkpoint file exists)."""
+    if kind == "auto":
+        kind = "spike_a" if checkpoint and Path(str(checkpoint)).is_file() else "scripted"
+    if kind == "spike_a":
+        if not checkpoint or not Path(str(checkpoint)).is_file():
+            raise SpikevlaError(
+                f"backend.legged.checkpoint={checkpoint}: file not found (controller=spike_a)"
+            )
+        return SpikeAController(checkpoint)
+    if kind == "scripted":
+        return TrotController()
+    raise SpikevlaError(f"backend.legged.controller={kind}: choose auto, spike_a or scripted")
