@@ -24,7 +24,8 @@ IMPLEMENTATION = "spikevla_modular"
 HF_ATTENTION_CLASSES = (
     ("transformers.models.siglip.modeling_siglip", "SiglipAttention"),
     ("transformers.models.siglip2.modeling_siglip2", "Siglip2Attention"),
-    ("transformers.models.vit.modeling_vit", "ViTSelfAttention"),
+    ("transformers.models.vit.modeling_vit", "ViTAttention"),  # transformers >= 5.x
+    ("transformers.models.vit.modeling_vit", "ViTSelfAttention"),  # 4.x
     ("transformers.models.bert.modeling_bert", "BertSelfAttention"),
 )
 # Names of the q, k, v projections per family (they share one input, hence one neuron).

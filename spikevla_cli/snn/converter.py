@@ -24,7 +24,7 @@ from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.snn.attention import modularize_attention
 from spikevla_cli.snn.calibration import CalibrationSpec, calibrate
 from spikevla_cli.snn.graded import GradedUnit, MatMul
-from spikevla_cli.snn.guard import find_unconverted
+from spikevla_cli.snn.guard import find_unconverted, inside_unit
 from spikevla_cli.snn.layers import SpikingLinear, SpikingMatMul
 from spikevla_cli.snn.model import SpikingModel, first_sample
 from spikevla_cli.snn.neuron import DiffNeuron
@@ -52,6 +52,38 @@ _HF_ACTIVATIONS = (
     "SiLUActivation",
     "ClippedGELUActivation",
 )
+
+
+# Methods that compute constants from parameters only (never from the input signal): they run once per slot
+# like any constant and are exempt from the unconverted-op guard. (module, class, method)
+CONSTANT_METHODS = (
+    (
+        "transformers.models.siglip2.modeling_siglip2",
+        "Siglip2VisionEmbeddings",
+        "resize_positional_embeddings",
+    ),
+    ("transformers.models.siglip.modeling_siglip", "SiglipVisionEmbeddings", "interpolate_pos_encoding"),
+    ("transformers.models.vit.modeling_vit", "ViTEmbeddings", "interpolate_pos_encoding"),
+)
+
+
+def _mark_constant_branches(net: nn.Module) -> None:
+    classes = []
+    for mod_name, cls_name, method in CONSTANT_METHODS:
+        try:
+            classes.append((getattr(importlib.import_module(mod_name), cls_name), method))
+        except (ImportError, AttributeError):
+            continue
+    for module in net.modules():
+        for cls, method in classes:
+            if isinstance(module, cls) and hasattr(module, method):
+                original = getattr(module, method)
+
+                def constant(*args, _fn=original, **kwargs):
+                    with inside_unit():
+                        return _fn(*args, **kwargs)
+
+                setattr(module, method, constant)
 
 
 def _nonlinear_classes() -> tuple[type, ...]:
@@ -141,6 +173,7 @@ def prepare(model: nn.Module, cfg: ConversionConfig) -> nn.Module:
             for proj in group:
                 setattr(attn, proj, _wrap_layer(getattr(attn, proj), shared, cfg))
     _wrap_tree(net, cfg, _nonlinear_classes())
+    _mark_constant_branches(net)
     return net
 
 
