@@ -91,3 +91,15 @@ def test_done_when_oracle_vs_baselines_on_val_unseen(cli_overrides, tmp_path: Pa
     for b in ("forward", "random"):
         assert results[b]["sr"] < 0.3 * o["sr"] and results[b]["spl"] < 0.3 * o["spl"]
         assert results[b]["ndtw"] < o["ndtw"] - 0.3
+
+
+def test_eval_embedded_legged_cli(cli_overrides, tmp_path: Path, mlflow_uri: str) -> None:
+    args = ["eval", "embedded", "backend.mode=legged", "backend.legged.controller=scripted", "agent=oracle",
+            "eval.episodes=1", "backend.render=false", "eval.plot_episodes=0", "eval.progress=false", *cli_overrides]  # fmt: skip
+    assert run_cli(args) == 0
+    rec = json.loads((tmp_path / "run" / "episodes.jsonl").read_text().splitlines()[0])
+    assert rec["controller"] == "scripted_trot" and rec["fell"] in (0.0, 1.0)
+    metrics, _ = _metrics(mlflow_uri)
+    assert {"fall_rate", "collisions", "lin_vel_error", "ang_vel_error"} <= set(metrics) and metrics[
+        "sr"
+    ] == 1.0
