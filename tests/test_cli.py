@@ -56,3 +56,26 @@ def test_python_dash_m_works() -> None:
         [sys.executable, "-m", "spikevla_cli", "--help"], capture_output=True, text=True, check=False
     )
     assert res.returncode == 0 and "convert" in res.stdout
+
+
+def test_cfg_job_prints_the_composed_config(capsys: pytest.CaptureFixture[str]) -> None:
+    assert run_cli(["convert", "--cfg", "job", "snn.percentile=99.0"]) == 0
+    out = capsys.readouterr().out
+    assert "percentile: 99.0" in out and "timesteps:" in out
+
+
+def test_unreachable_tracking_server_is_a_one_line_error(
+    cli_overrides: list[str], capsys: pytest.CaptureFixture[str]
+) -> None:
+    args = ["convert", *cli_overrides, "tracking.uri=http://127.0.0.1:9", "tracking.connect_timeout_s=1"]
+    assert run_cli(args) == 2
+    err = [line for line in capsys.readouterr().err.splitlines() if "error" in line]
+    assert err == [
+        "spikevla convert: error: tracking.uri=http://127.0.0.1:9: MLflow server unreachable (ConnectionError); "
+        "start it with `mlflow server` or use a sqlite:/// URI"
+    ]
+
+
+def test_bad_device_is_a_one_line_error(cli_overrides: list[str], capsys: pytest.CaptureFixture[str]) -> None:
+    assert run_cli(["convert", *cli_overrides, "device=tpu"]) == 2
+    assert "device=tpu: expected auto, cpu, cuda or cuda:N" in capsys.readouterr().err

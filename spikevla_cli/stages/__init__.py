@@ -33,6 +33,8 @@ def execute(stage: Stage, cfg: DictConfig) -> dict[str, float]:
             metrics = task(cfg, tracker) or {}
     except SpikevlaError as err:
         print(f"spikevla {stage.name}: error: {err}", file=sys.stderr)
+        if tracking.in_multirun():  # the run is FAILED; let the sweep's other jobs go on, exit 2 at the end
+            return {}
         raise SystemExit(2) from None
     except KeyboardInterrupt:
         print(f"spikevla {stage.name}: interrupted (run marked KILLED)", file=sys.stderr)
@@ -49,10 +51,18 @@ def hydra_entry(stage: Stage, args: Sequence[str]) -> None:
         key = cfg.get("optimized_metric")  # lets Hydra sweepers (optuna, nevergrad) optimise a metric
         return float(metrics[key]) if key and key in metrics else None
 
+    from spikevla_cli.tracking import sweep
+
     prog = "spikevla " + stage.name
     saved = sys.argv
     sys.argv = [prog, *args]
+    sweep.last_sweep.clear()
     try:
         _main()
     finally:
         sys.argv = saved
+        sweep.close_open_parents("FAILED")
+    if sweep.last_sweep.get("failed"):
+        n, k = sweep.last_sweep["jobs"], sweep.last_sweep["failed"]
+        print(f"spikevla {stage.name}: error: {k} of {n} sweep jobs failed (see above)", file=sys.stderr)
+        raise SystemExit(2)

@@ -20,14 +20,26 @@ from omegaconf import DictConfig
 PARENT_FILE = ".mlflow_parent_run_id"
 PARENT_ENV = "SPIKEVLA_MLFLOW_PARENT_RUN_ID"
 
+_open: list[MlflowSweepCallback] = []  # parents of this process not yet ended
+last_sweep: dict[str, int] = {}  # {"jobs": n, "failed": k} of the last multirun ended in this process
+
+
+def in_multirun() -> bool:
+    """True inside a job of a Hydra multirun (``-m``)."""
+    return HydraConfig.initialized() and HydraConfig.get().mode == RunMode.MULTIRUN
+
+
+def close_open_parents(status: str = "FAILED") -> None:
+    """End parents whose multirun stopped early (a job raised); called by the CLI and at exit."""
+    for callback in list(_open):
+        callback._finish(status)
+
 
 def parent_run_id() -> str | None:
     """The sweep parent's run id when this job runs inside a Hydra multirun, else None."""
-    if not HydraConfig.initialized():
+    if not in_multirun():
         return None
     hc = HydraConfig.get()
-    if hc.mode != RunMode.MULTIRUN:
-        return None
     for candidate in (Path(hc.sweep.dir), Path(hc.runtime.output_dir).parent):
         marker = candidate / PARENT_FILE
         if marker.is_file():
@@ -62,14 +74,25 @@ class MlflowSweepCallback(Callback):
         (sweep_dir / PARENT_FILE).write_text(self._run_id)
         os.environ[PARENT_ENV] = self._run_id
         client.set_tag(self._run_id, "spikevla.sweep_dir", str(sweep_dir))
+        _open.append(self)
         atexit.register(self._finish, "FAILED")  # a job that raised skips on_multirun_end
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
-        self._finish("FINISHED")
+        # Children may have run in other processes or nodes: MLflow itself is the shared record of how they ended.
+        children = self._client.search_runs(
+            [self._client.get_run(self._run_id).info.experiment_id],
+            filter_string=f"tags.mlflow.parentRunId = '{self._run_id}'",
+        )
+        failed = sum(r.info.status != "FINISHED" for r in children)
+        last_sweep.clear()
+        last_sweep.update(jobs=len(children), failed=failed)
+        self._finish("FAILED" if failed else "FINISHED")
 
     def _finish(self, status: str) -> None:
         if self._run_id is None:
             return
         run_id, self._run_id = self._run_id, None
+        if self in _open:
+            _open.remove(self)
         os.environ.pop(PARENT_ENV, None)
         self._client.set_terminated(run_id, status=status)

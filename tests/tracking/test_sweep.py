@@ -1,0 +1,44 @@
+"""A Hydra multirun gives one MLflow parent run and one child per job, with the basic and joblib launchers."""
+
+from __future__ import annotations
+
+import pytest
+from mlflow.tracking import MlflowClient
+
+from tests.conftest import run_cli
+
+SMOKE = ["experiment=convert_smoke", "save_model=false"]
+
+
+def _runs(uri: str) -> list:
+    client = MlflowClient(uri)
+    exp = client.get_experiment_by_name("spikevla-convert")
+    return client.search_runs([exp.experiment_id])
+
+
+@pytest.mark.parametrize(
+    "launcher", [[], ["hydra/launcher=joblib", "hydra.launcher.n_jobs=2"]], ids=["basic", "joblib"]
+)
+def test_multirun_has_one_parent_and_a_child_per_job(
+    launcher: list[str], cli_overrides: list[str], mlflow_uri: str
+) -> None:
+    code = run_cli(["convert", "-m", *SMOKE, "snn.percentile=99.0,99.9", *launcher, *cli_overrides])
+    assert code == 0
+    runs = _runs(mlflow_uri)
+    parents = [r for r in runs if r.data.tags.get("spikevla.sweep") == "parent"]
+    assert len(parents) == 1 and parents[0].info.status == "FINISHED"
+    children = [r for r in runs if r.data.tags.get("mlflow.parentRunId") == parents[0].info.run_id]
+    assert sorted(r.data.params["snn.percentile"] for r in children) == ["99.0", "99.9"]
+    assert all(r.info.status == "FINISHED" for r in children) and len(runs) == 3
+
+
+def test_failing_sweep_job_does_not_poison_the_sweep(
+    cli_overrides: list[str], mlflow_uri: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # Job 0 has a bad percentile: one-line error, its run FAILED; job 1 still runs; the parent ends FAILED, exit 2.
+    code = run_cli(["convert", "-m", *SMOKE, "snn.percentile=120,99.0", *cli_overrides])
+    assert code == 2
+    assert "snn.percentile=120" in capsys.readouterr().err
+    runs = _runs(mlflow_uri)
+    status = {r.data.params.get("snn.percentile", "parent"): r.info.status for r in runs}
+    assert status == {"120": "FAILED", "99.0": "FINISHED", "parent": "FAILED"}
