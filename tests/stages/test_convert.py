@@ -1,0 +1,129 @@
+"""`spikevla convert` through the real CLI: metrics per T in MLflow, artifacts, trends, one-line errors."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from mlflow.tracking import MlflowClient
+
+from tests.conftest import run_cli
+
+
+def _run(client: MlflowClient):
+    exp = client.get_experiment_by_name("spikevla-convert")
+    (run,) = client.search_runs([exp.experiment_id])
+    return run
+
+
+def _history(client: MlflowClient, run_id: str, key: str) -> dict[int, float]:
+    return {m.step: m.value for m in client.get_metric_history(run_id, key)}
+
+
+def test_smoke_run_logs_every_metric_per_t_and_the_artifacts(
+    cli_overrides, mlflow_uri, tmp_path, capsys
+) -> None:
+    assert run_cli(["convert", "experiment=convert_smoke", *cli_overrides]) == 0
+    client = MlflowClient(mlflow_uri)
+    run = _run(client)
+    assert run.info.status == "FINISHED"
+    for key in ("mse", "cosine", "ifr", "afr", "energy_j", "ace"):
+        assert sorted(_history(client, run.info.run_id, key)) == [1, 2, 4], key
+    for key in ("ann_energy_j", "ann_ace", "mem_mb", "ann_mem_mb"):
+        assert run.data.metrics[key] > 0, key
+    energy = _history(client, run.info.run_id, "energy_j")
+    assert energy[1] < energy[2] < energy[4]
+    assert all(0 < v <= 3 for v in _history(client, run.info.run_id, "afr").values())
+    assert all(0 < v <= 1 for v in _history(client, run.info.run_id, "cosine").values())
+    names = {a.path for a in client.list_artifacts(run.info.run_id)}
+    assert {"layer_stats.csv", "ann2snn_table.md", "mse_energy_vs_T.png", "snn_model"} <= names
+    model_files = {Path(a.path).name for a in client.list_artifacts(run.info.run_id, "snn_model")}
+    assert model_files == {"model.safetensors", "spikevla_snn.json"}
+    csv = (tmp_path / "run" / "layer_stats.csv").read_text().splitlines()
+    assert csv[0] == "T,layer,kind,dense_macs,firing_rate,sops,energy_j"
+    assert csv[1].startswith("1,embeddings.patch_embedding,conv2d,")
+    printed = capsys.readouterr().out
+    assert "| Time-step T | MSE | IFR | AFR | Energy (J) |" in printed
+
+
+def test_default_model_and_photos_mse_falls_and_energy_rises_with_t(cli_overrides, mlflow_uri) -> None:
+    # The embedded default (tiny SigLIP tower, bundled photographs, T grid 2..16), with fewer images.
+    args = [
+        "convert",
+        "calibration.num_images=8",
+        "data.num_eval_images=8",
+        "save_model=false",
+        "progress=false",
+    ]
+    assert run_cli([*args, *cli_overrides]) == 0
+    client = MlflowClient(mlflow_uri)
+    run_id = _run(client).info.run_id
+    mse, energy = _history(client, run_id, "mse"), _history(client, run_id, "energy_j")
+    steps = sorted(mse)
+    assert steps == [2, 4, 6, 8, 10, 12, 14, 16]
+    assert all(mse[a] > mse[b] for a, b in zip(steps, steps[1:], strict=False)), mse
+    assert all(energy[a] < energy[b] for a, b in zip(steps, steps[1:], strict=False)), energy
+
+
+@pytest.mark.parametrize(
+    ("override", "key"),
+    [
+        (["snn.timesteps=[0,2]"], "snn.timesteps="),
+        (["snn.percentile=120"], "snn.percentile=120"),
+        (["model.name_or_path=/nonexistent/siglip"], "model.name_or_path=/nonexistent/siglip"),
+        (["data=imagenet", "data.root=EMPTY"], "data.root="),
+    ],
+)
+def test_bad_input_is_a_one_line_cli_error(override, key, cli_overrides, tmp_path, capsys) -> None:
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    override = [o.replace("EMPTY", str(empty)) for o in override]
+    assert run_cli(["convert", "experiment=convert_smoke", *override, *cli_overrides]) == 2
+    stderr = capsys.readouterr().err
+    err = [line for line in stderr.splitlines() if "error:" in line]
+    assert len(err) == 1 and key in err[0], stderr
+    assert "Traceback" not in stderr
+
+
+def _cfg(overrides: list[str]):
+    from hydra import compose, initialize_config_module
+    from hydra.core.global_hydra import GlobalHydra
+
+    GlobalHydra.instance().clear()
+    with initialize_config_module("spikevla_cli.conf", version_base="1.3"):
+        return compose("convert", overrides=["experiment=convert_smoke", *overrides])
+
+
+@pytest.mark.parametrize(
+    ("override", "key"),
+    [
+        (["snn.timesteps=[-4]"], "snn.timesteps=[-4]"),
+        (["snn.timesteps=[two]"], "snn.timesteps="),
+        (["snn.percentile=0"], "snn.percentile=0.0"),
+        (["snn.percentile=-3"], "snn.percentile=-3.0"),
+        (["calibration.num_images=0"], "calibration.num_images=0"),
+        (["calibration.granularity=rows"], "calibration.granularity=rows"),
+        (["data=imagenet"], "data.root=None"),
+    ],
+)
+def test_bad_values_name_key_and_value(override, key) -> None:
+    from spikevla_cli.errors import SpikevlaError
+    from spikevla_cli.stages.convert import conversion_config, load_images, timesteps_of
+
+    cfg = _cfg(override)
+    with pytest.raises(SpikevlaError) as err:
+        conversion_config(cfg, timesteps_of(cfg))
+        load_images(cfg, 32)
+    assert str(err.value).startswith(key), err.value
+
+
+@pytest.mark.slow
+def test_full_embedded_default(cli_overrides, mlflow_uri) -> None:
+    """`spikevla convert` exactly as `make demo` runs it (minutes on 2 cores)."""
+    assert run_cli(["convert", *cli_overrides]) == 0
+    client = MlflowClient(mlflow_uri)
+    run_id = _run(client).info.run_id
+    mse, energy = _history(client, run_id, "mse"), _history(client, run_id, "energy_j")
+    steps = sorted(mse)
+    assert all(mse[a] > mse[b] for a, b in zip(steps, steps[1:], strict=False))
+    assert all(energy[a] < energy[b] for a, b in zip(steps, steps[1:], strict=False))
