@@ -12,6 +12,6 @@ legged:                        # backend.mode=legged: NaVILA-Bench's action -> v
   settle_steps: 25             # zero-command 50 Hz control steps before each episode (NaVILA-Bench warms up 100)
   camera_pos: [0.3, 0.0, 0.08] # m, egocentric camera on the trunk (front, above the head), looking forward
   stop_radius: 0.4             # m, the oracle sensor says STOP within this geodesic distance (walking is imprecise)
-  plan_margin: 0.2             # m, extra clearance the oracle keeps from walls (the Go2 is 0.31 m wide, 0.7 m long)
+  plan_margin: 0.2             # m, the oracle plans on a grid inflated by radius + this (Go2 feet reach ~0.24 m)
   fall_height: 0.15            # m; trunk below this (or tilted > fall_tilt) = a fall, episode ends
   fall_tilt: 1.0               # rad

@@ -101,8 +101,10 @@ class LeggedSim:
         self.model = build_legged_model(self.house, c.kp, c.kd, c.timestep, self.cfg, self.lc.camera_pos)
         self.data = mujoco.MjData(self.model)
         self.grid = NavGrid(self.house, self.cfg.radius, self.cfg.grid_resolution)
-        self.follower = ShortestPathFollower(self.grid, self.cfg.turn_angle, float(self.lc.stop_radius),
-                                             margin=float(self.lc.plan_margin))  # fmt: skip
+        # the oracle plans for the robot's footprint (its feet sweep ~0.24 m from the trunk centre when turning),
+        # the metrics keep the benchmark's agent radius
+        plan = NavGrid(self.house, self.cfg.radius + float(self.lc.plan_margin), self.cfg.grid_resolution)
+        self.follower = ShortestPathFollower(plan, self.cfg.turn_angle, float(self.lc.stop_radius))
         self.qadr = np.array([self.model.jnt_qposadr[self.model.joint(j).id] for j in JOINTS])
         self.vadr = np.array([self.model.jnt_dofadr[self.model.joint(j).id] for j in JOINTS])
         self.act = np.array([self.model.actuator(j.removesuffix("_joint")).id for j in JOINTS])
