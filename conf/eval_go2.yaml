@@ -16,7 +16,7 @@ eval:
   commands: uniform      # uniform: training ranges, resampled every 5-10 s, no standing commands; navila: NaVILA vocabulary
   num_envs: 16           # episodes run in parallel
   threads: 1
-  env_overrides: {}      # keys replacing the checkpoint's env config, e.g. {noise: {enabled: false, ...}}
+  env_overrides: null    # mapping replacing keys of the checkpoint's env config, e.g. {episode_length_s: 10}
   video: true            # off-screen video of env 0 (MUJOCO_GL=osmesa or egl)
   video_format: mp4      # mp4 | gif
   video_steps: 500       # first 10 s of the episode

@@ -5,8 +5,9 @@ menagerie_root: null     # null -> $MENAGERIE_ROOT (offline checkout containing 
 stepping: rollout        # rollout: one mujoco.rollout call per control step for all envs; loop: python loop (benchmark)
 nthread: 2               # rollout threads (this machine has 2 cores)
 episode_length_s: 20.0   # 1000 control steps; mujoco_playground Go1 joystick / Isaac Lab velocity task
-action_scale: 0.5        # PD target = home + 0.5 * a (mujoco_playground Go1 joystick action_scale)
-action_clip: 1.0         # actions clipped to [-1, 1] (mujoco_playground RSL-RL wrapper)
+action_scale: 0.25       # PD target = home + 0.25 * a (legged_gym / Isaac Lab Go2; playground Go1 uses 0.5, which
+                         # with init std 1 kept a short CPU run stuck standing)
+action_clip: 3.0         # actions clipped to [-3, 3] = +-0.75 rad around home (legged_gym clips at 100)
 contact_margin: 0.005    # foot counts as in contact when its centre is below radius + 5 mm (flat ground only)
 physics:
   timestep: 0.005        # 200 Hz physics, 4 substeps -> 50 Hz control (legged_gym / Isaac Lab: dt 0.005, decimation 4)
@@ -57,7 +58,7 @@ rewards:
     orientation: -5.0
     torques: -2.0e-4        # legged_gym Go2 / Isaac Lab Go2 (sum of squares form)
     action_rate: -0.01
-    pose: 0.5
+    pose: 0.0               # playground 0.5; off: it held a short CPU run at the standing optimum
     dof_pos_limits: -1.0
     feet_air_time: 0.25     # Isaac Lab Go2 flat: 0.25
     stand_still: -1.0

@@ -131,7 +131,8 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     ckpt = load_checkpoint(str(cfg.checkpoint))
     meta = ckpt["infos"]["spikevla"]
     env_cfg = dict(meta["env"])
-    env_cfg.update(OmegaConf.to_container(cfg.eval.env_overrides, resolve=True) or {})
+    if cfg.eval.env_overrides:
+        env_cfg.update(OmegaConf.to_container(cfg.eval.env_overrides, resolve=True))
     num_envs = min(episodes, int(cfg.eval.num_envs))
     env = Go2VelocityEnv(env_cfg, num_envs, seed=int(cfg.seed))
     actor = build_actor(ckpt, env, str(cfg.checkpoint))

@@ -1,0 +1,123 @@
+"""`spikevla eval go2`: contract metrics, standing reference, CSV + video artifacts, bad checkpoints."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import pytest
+import torch
+from mlflow.tracking import MlflowClient
+
+from tests.conftest import run_cli
+
+REPO = Path(__file__).resolve().parents[2]
+CONTRACT = ("lin_vel_error", "ang_vel_error", "mean_episode_length", "max_episode_length", "mean_reward",
+            "fall_rate", "energy_uj", "ace", "mem_mb", "standing_lin_vel_error", "standing_ang_vel_error")  # fmt: skip
+TINY_TRAIN = ["train.iterations=1", "train.num_steps_per_env=4", "env.num_envs=2", "env.nthread=1",
+              "policy.actor_dims=[16,16]", "policy.critic_dims=[16]"]  # fmt: skip
+SHORT = ["eval.episodes=2", "eval.num_envs=2", "eval.env_overrides={episode_length_s:0.2}"]
+
+
+@pytest.fixture(scope="module")
+def tiny_checkpoints(tmp_path_factory) -> dict[str, Path]:
+    out = {}
+    for policy in ("spike_a", "ann"):
+        d = tmp_path_factory.mktemp(policy)
+        args = ["train-policy", f"policy={policy}", *TINY_TRAIN, f"tracking.uri=sqlite:///{d / 'm.db'}",
+                f"hydra.run.dir={d / 'run'}"]  # fmt: skip
+        assert run_cli(args) == 0
+        out[policy] = d / "run" / "checkpoints" / "last.pt"
+    return out
+
+
+def _metrics(uri: str) -> tuple[dict, str]:
+    client = MlflowClient(uri)
+    exp = client.get_experiment_by_name("spikevla-eval-go2")
+    run = client.search_runs([exp.experiment_id])[0]
+    return run.data.metrics, run.info.run_id
+
+
+@pytest.mark.parametrize("policy", ["spike_a", "ann"])
+def test_eval_contract_metrics_csv_video(policy, tiny_checkpoints, cli_overrides, mlflow_uri, tmp_path):
+    args = ["eval", "go2", f"checkpoint={tiny_checkpoints[policy]}", *SHORT, "eval.video=true",
+            "eval.video_format=gif", "eval.video_steps=4", "eval.video_size=[48,64]", *cli_overrides]  # fmt: skip
+    assert run_cli(args) == 0
+    m, run_id = _metrics(mlflow_uri)
+    for key in CONTRACT:
+        assert key in m, key
+    assert m["max_episode_length"] == 10 and 0 < m["mean_episode_length"] <= 10
+    assert 0 <= m["fall_rate"] <= 1 and m["energy_uj"] > 0 and m["mem_mb"] > 0
+    rows = list(csv.DictReader((tmp_path / "run" / "episodes.csv").open()))
+    assert [r["policy"] for r in rows] == ["trained"] * 2 + ["standing"] * 2
+    assert (tmp_path / "run" / "episode.gif").stat().st_size > 0
+    names = {a.path for a in MlflowClient(mlflow_uri).list_artifacts(run_id)}
+    assert {"episodes.csv", "videos"} <= names
+
+
+def test_navila_commands_use_the_vocabulary(tiny_checkpoints, cli_overrides, mlflow_uri):
+    args = [
+        "eval",
+        "go2",
+        f"checkpoint={tiny_checkpoints['ann']}",
+        *SHORT,
+        "eval.commands=navila",
+        "eval.video=false",
+    ]
+    assert run_cli([*args, *cli_overrides]) == 0
+    m, _ = _metrics(mlflow_uri)
+    # standing still under NaVILA commands: mean error is at most the largest command magnitude
+    assert 0 < m["standing_lin_vel_error"] <= 0.5 + 0.1 and m["standing_ang_vel_error"] <= 0.53 + 0.1
+
+
+def test_spiking_actor_cheaper_than_same_size_ann(tiny_checkpoints, cli_overrides, mlflow_uri, tmp_path):
+    energies = {}
+    for policy in ("spike_a", "ann"):
+        over = [
+            f"hydra.run.dir={tmp_path / policy}" if o.startswith("hydra.run.dir") else o
+            for o in cli_overrides
+        ]
+        args = ["eval", "go2", f"checkpoint={tiny_checkpoints[policy]}", *SHORT, "eval.video=false", *over]
+        assert run_cli(args) == 0
+        client = MlflowClient(mlflow_uri)
+        exp = client.get_experiment_by_name("spikevla-eval-go2")
+        run = client.search_runs([exp.experiment_id], order_by=["attributes.start_time DESC"])[0]
+        energies[policy] = run.data.metrics["energy_uj"]
+    # ANN 48->16->16->12 = 1,216 MACs * 4.6 pJ; Spike-A pays 240 MACs + spike-driven ACs at 0.9 pJ
+    assert energies["ann"] == pytest.approx(1216 * 4.6e-6, rel=1e-6)
+    assert energies["spike_a"] > 240 * 4.6e-6
+
+
+def test_bad_checkpoints_are_one_line_errors(tiny_checkpoints, cli_overrides, tmp_path, capsys):
+    junk = tmp_path / "junk.pt"
+    junk.write_text("hello")
+    plain = tmp_path / "plain.pt"
+    torch.save({"weights": torch.zeros(2)}, plain)
+    wrong = tmp_path / "wrong.pt"
+    ckpt = torch.load(tiny_checkpoints["spike_a"], weights_only=True)
+    ckpt["actor_state_dict"] = {k: v for k, v in ckpt["actor_state_dict"].items() if "fcs.0" not in k}
+    torch.save(ckpt, wrong)
+    for path, match in [(junk, "not a loadable"), (plain, "not a spikevla policy"), (wrong, "do not match"),
+                        (tmp_path / "missing.pt", "not found")]:  # fmt: skip
+        assert run_cli(["eval", "go2", f"checkpoint={path}", *SHORT, "eval.video=false", *cli_overrides]) == 2
+        err = capsys.readouterr().err
+        assert match in err.strip().splitlines()[-1] and "Traceback" not in err
+    bad = ["eval", "go2", f"checkpoint={tiny_checkpoints['ann']}", "eval.commands=zigzag", *cli_overrides]
+    assert run_cli(bad) == 2
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("policy", ["spike_a", "ann"])
+def test_shipped_checkpoints_meet_the_issue_targets(policy, cli_overrides, mlflow_uri):
+    path = REPO / "data" / "checkpoints" / f"{policy}_go2_flat.pt"
+    assert path.is_file() and path.stat().st_size <= 5 * 2**20
+    args = ["eval", "go2", f"checkpoint={path}", "eval.episodes=16", "eval.video=false", *cli_overrides]
+    assert run_cli(args) == 0
+    m, _ = _metrics(mlflow_uri)
+    assert m["mean_episode_length"] >= 0.95 * m["max_episode_length"]
+    assert (
+        m["lin_vel_error"] < m["standing_lin_vel_error"] and m["ang_vel_error"] < m["standing_ang_vel_error"]
+    )
+    if policy == "spike_a":
+        assert m["lin_vel_error"] <= 0.35 and m["ang_vel_error"] <= 0.35
+        assert m["energy_uj"] < 24064 * 4.6e-6  # the same-size ANN actor: 24,064 MACs
