@@ -141,7 +141,10 @@ class LeggedSim:
     # ---- episode ----------------------------------------------------------------------------------------
     def reset(self, episode: VLNEpisode) -> dict:
         t = time.perf_counter()
-        self._load(episode.scene_id)
+        try:
+            self._load(episode.scene_id)
+        except SpikevlaError as e:
+            raise SpikevlaError(f"episode {episode.episode_id}: {e}") from None
         mujoco.mj_resetData(self.model, self.data)
         uv, phi = to_plan(episode.start_position), heading_of_yaw(quat_to_yaw(episode.start_rotation))
         self.data.qpos[0:3] = [uv[0], uv[1], 0.30]

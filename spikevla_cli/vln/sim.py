@@ -148,7 +148,10 @@ class DiscreteSim:
     # ---- episode loop ---------------------------------------------------------------------------------
     def reset(self, episode: VLNEpisode) -> dict:
         t = time.perf_counter()
-        self.load_scene(episode.scene_id)
+        try:
+            self.load_scene(episode.scene_id)
+        except SpikevlaError as e:  # name the episode too: the scene id alone may be shared by many
+            raise SpikevlaError(f"episode {episode.episode_id}: {e}") from None
         self.set_pose(episode.start_position, quat_to_yaw(episode.start_rotation))
         self.goal_uv = to_plan(episode.goal_position)
         self.collided = False

@@ -6,6 +6,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from spikevla_cli.vln.benchmark import PROJECT_ROOT
 from spikevla_cli.vln.dataset import load_r2r
@@ -67,3 +68,17 @@ def test_vocab_and_encoding() -> None:
     assert words[:3] == ["<PAD>", "<UNK>", "<EOS>"] and "sofa" in words
     ids = encode("turn left by the blue sofa", words, max_len=8)
     assert len(ids) == 8 and ids[-1] == 0 and words[ids[1]] == "left" and ids[4] == 1  # "blue" is unknown
+
+
+@pytest.mark.slow
+def test_committed_benchmark_is_what_the_script_generates(tmp_path: Path) -> None:
+    from omegaconf import OmegaConf
+
+    from spikevla_cli.vln.embedded import EmbeddedSpec
+
+    spec = OmegaConf.load(PROJECT_ROOT / "conf" / "benchmark" / "embedded.yaml").generate
+    generate(tmp_path, EmbeddedSpec(**spec))
+    committed = sorted(p.relative_to(COMMITTED) for p in COMMITTED.rglob("*") if p.is_file())
+    assert committed == sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*") if p.is_file())
+    for rel in committed:
+        assert (tmp_path / rel).read_bytes() == (COMMITTED / rel).read_bytes(), rel

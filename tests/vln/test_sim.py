@@ -71,7 +71,7 @@ def test_sliding_along_a_wall_and_no_sliding(box_sim: DiscreteSim) -> None:
 def test_missing_scene_names_the_file(tmp_path: Path) -> None:
     sim = DiscreteSim(tmp_path, SimConfig(render=False))
     with pytest.raises(
-        SpikevlaError, match=r"scene_id=embedded/nope/nope.xml: scene file .*nope.xml not found"
+        SpikevlaError, match=r"episode 1: scene_id=embedded/nope/nope.xml: scene file .*nope.xml not found"
     ):
         sim.reset(parse_episode({**_episode([0, 0, 0], 0).raw, "scene_id": "embedded/nope/nope.xml"}, "mem"))
 
