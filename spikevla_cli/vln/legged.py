@@ -30,20 +30,24 @@ from spikevla_cli.vln.sim import SimConfig, resolve_scene
 JOINTS = [f"{leg}_{part}_joint" for leg in ("FL", "FR", "RL", "RR") for part in ("hip", "thigh", "calf")]
 
 
-def build_legged_model(
-    house: House, kp: float, kd: float, timestep: float, cfg: SimConfig, cam_pos
-) -> mujoco.MjModel:
-    """Menagerie Go2 (PD position servos, no self-collision) + the house geoms + a trunk camera ``ego``."""
-    from spikevla_cli.envs.go2_base import (
-        load_go2_spec,
-    )  # the policy helper's public loader (offline menagerie)
+def build_legged_model(house: House, ctrl, cfg: SimConfig, cam_pos) -> mujoco.MjModel:
+    """Menagerie Go2 (PD servos with the controller's gains and solver settings) + the house + a trunk camera."""
+    # the policy helper's public loader (offline menagerie via MENAGERIE_ROOT)
+    from spikevla_cli.envs.go2_base import load_go2_spec
 
     spec = load_go2_spec()
-    spec.option.timestep = timestep
+    kp, kd, phys = float(ctrl.kp), float(ctrl.kd), dict(getattr(ctrl, "physics", {}) or {})
+    spec.option.timestep = float(ctrl.timestep)
+    cone = str(phys.get("cone", "pyramidal"))  # the policy env's default: 4x faster than elliptic here
     spec.option.cone = (
-        mujoco.mjtCone.mjCONE_PYRAMIDAL
-    )  # the policy env's choice (4x faster than elliptic here)
-    spec.option.impratio = 1.0
+        mujoco.mjtCone.mjCONE_ELLIPTIC if cone == "elliptic" else mujoco.mjtCone.mjCONE_PYRAMIDAL
+    )
+    spec.option.impratio = float(phys.get("impratio", 1.0))
+    if "iterations" in phys:
+        spec.option.iterations, spec.option.ls_iterations = (
+            int(phys["iterations"]),
+            int(phys["ls_iterations"]),
+        )
     spec.visual.quality.shadowsize = 0  # software rendering: see scene_xml.py
     spec.visual.quality.offsamples = 0
     spec.visual.global_.offwidth, spec.visual.global_.offheight = max(cfg.width, 64), max(cfg.height, 64)
@@ -54,9 +58,14 @@ def build_legged_model(
         act.biasprm[0], act.biasprm[1], act.biasprm[2] = 0.0, -kp, -kd
         act.forcelimited, act.forcerange = mujoco.mjtLimited.mjLIMITED_TRUE, [lo, hi]
         act.ctrllimited, act.ctrlrange = mujoco.mjtLimited.mjLIMITED_TRUE, list(spec.joint(act.target).range)
+    if not bool(phys.get("frictionloss", True)):
+        for j in spec.joints:
+            j.frictionloss = 0.0
     for g in spec.geoms:
         if g.name != "floor" and (g.contype or g.conaffinity):
             g.contype, g.conaffinity = 2, 1  # robot: hits the world (1), never itself
+            if g.name in ("FL", "FR", "RL", "RR") and "foot_condim" in phys:
+                g.condim = int(phys["foot_condim"])
     wb = spec.worldbody
     for o in house.obstacles:
         size = [o.size[0], o.size[1], o.size[2]]
@@ -98,7 +107,7 @@ class LeggedSim:
         xml, layout = resolve_scene(self.scenes_dir, scene_id)
         self.house = House.load(layout)
         c = self.controller
-        self.model = build_legged_model(self.house, c.kp, c.kd, c.timestep, self.cfg, self.lc.camera_pos)
+        self.model = build_legged_model(self.house, c, self.cfg, self.lc.camera_pos)
         self.data = mujoco.MjData(self.model)
         self.grid = NavGrid(self.house, self.cfg.radius, self.cfg.grid_resolution)
         # the oracle plans for the robot's footprint (its feet sweep ~0.24 m from the trunk centre when turning),

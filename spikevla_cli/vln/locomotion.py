@@ -47,6 +47,7 @@ class Controller(Protocol):
     kd: float
     timestep: float  # physics step (s)
     substeps: int  # physics steps per control step
+    physics: dict  # extra solver settings it was trained with (conf/env physics keys), may be empty
 
     def reset(self) -> None: ...
 
@@ -70,6 +71,7 @@ class SpikeAController:
         phys = env["physics"]
         self.kp, self.kd = float(phys["kp"]), float(phys["kd"])
         self.timestep, self.substeps = float(phys["timestep"]), int(phys["substeps"])
+        self.physics = dict(phys)  # same solver as in training: cone, iterations, foot condim, frictionloss
         self.scale, self.clip = float(env["action_scale"]), float(env["action_clip"])
         self.name = str(meta["policy"]["name"])
         self._td, self._torch = TensorDict, torch
@@ -117,6 +119,7 @@ class TrotController:
                  kd: float = 3.0, timestep: float = 0.005, substeps: int = 4):  # fmt: skip
         self.freq, self.lift, self.height = freq, lift, height
         self.kp, self.kd, self.timestep, self.substeps = kp, kd, timestep, substeps
+        self.physics: dict = {}
         self.reset()
 
     def reset(self) -> None:
