@@ -22,6 +22,7 @@ from spikevla_cli.models.vision import build_vision_model, final_features, image
 from spikevla_cli.runtime import resolve_device
 from spikevla_cli.snn import io as snn_io
 from spikevla_cli.snn import report
+from spikevla_cli.snn.alloc import keep_freed_memory
 from spikevla_cli.snn.converter import ConversionConfig, convert
 
 
@@ -75,6 +76,7 @@ def run(cfg: DictConfig, tracker) -> dict[str, float]:
     """Convert, evaluate every T in ``snn.timesteps``, log metrics and artifacts; returns headline metrics."""
     steps = timesteps_of(cfg)
     conv_cfg = conversion_config(cfg, steps)
+    keep_freed_memory()  # CPU: reuse freed activation blocks instead of page-faulting new ones
     device = resolve_device(cfg.device)
     preset = load_preset(cfg.energy)
     progress = bool(cfg.get("progress", True))

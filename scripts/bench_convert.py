@@ -1,0 +1,95 @@
+#!/usr/bin/env python
+"""Spike-V simulation cost: t_SNN(T) / (T * t_ANN) on the embedded encoder (target <= 2.0 at T = 8).
+
+    python scripts/bench_convert.py [--timesteps 8] [--batch 8] [--repeats 7] [--threads 2] [--json]
+
+Builds the embedded default tower (conf/model/tiny_siglip.yaml), calibrates it on the embedded photographs
+(conf/data/embedded.yaml, conf/calibration/default.yaml), then times in ONE process, interleaved so that load
+from other processes hits both alike: the ANN forward on a batch of evaluation photographs, and the spiking
+model called like the ANN (T steps, decoded output; the time loop folded into the batch). Reports medians.
+With --json the last line is a JSON object with at least ``ratio``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import time
+from pathlib import Path
+
+import torch
+from omegaconf import OmegaConf
+
+from spikevla_cli.models import images
+from spikevla_cli.models.vision import build_vision_model, image_size_of, model_inputs
+from spikevla_cli.snn.alloc import keep_freed_memory
+from spikevla_cli.snn.converter import ConversionConfig, convert
+
+CONF = Path(__file__).resolve().parents[1] / "conf"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--timesteps", type=int, default=8)
+    ap.add_argument("--batch", type=int, default=8)
+    ap.add_argument("--repeats", type=int, default=7)
+    ap.add_argument("--threads", type=int, default=1, help="1: on shared cores OpenMP barriers dominate")
+    ap.add_argument("--product-mode", default="telescoped", choices=["telescoped", "expand"])
+    ap.add_argument("--default-malloc", action="store_true", help="skip keep_freed_memory() (glibc defaults)")
+    ap.add_argument("--json", action="store_true")
+    args = ap.parse_args()
+    torch.set_num_threads(args.threads)
+    tuned = False if args.default_malloc else keep_freed_memory()  # as `spikevla convert` does
+
+    model_cfg = OmegaConf.load(CONF / "model" / "tiny_siglip.yaml")
+    data_cfg = OmegaConf.load(CONF / "data" / "embedded.yaml")
+    cal_cfg = OmegaConf.load(CONF / "calibration" / "default.yaml")
+    ann = build_vision_model(model_cfg, seed=0)
+    size = image_size_of(ann)
+    cal = images.embedded_split(
+        data_cfg.calibration_photos, cal_cfg.num_images, size, data_cfg.crop_scale, 0, "n"
+    )
+    ev = images.embedded_split(data_cfg.eval_photos, args.batch, size, data_cfg.crop_scale, 1, "n")
+    cfg = ConversionConfig(timesteps=args.timesteps, product_mode=args.product_mode)
+    t0 = time.perf_counter()
+    snn = convert(ann, [model_inputs(ann, b) for b in cal.split(cal_cfg.batch_size)], cfg, progress=False)
+    calib_s = time.perf_counter() - t0
+    x = model_inputs(ann, ev)
+
+    def timed(fn) -> float:
+        t = time.perf_counter()
+        with torch.no_grad():
+            fn()
+        return time.perf_counter() - t
+
+    ann_fn, snn_fn = (lambda: ann(**x)), (lambda: snn(**x))
+    timed(ann_fn), timed(snn_fn)  # warm-up (allocator, oneDNN primitives)
+    t_ann, t_snn = [], []
+    for _ in range(args.repeats):
+        t_ann.append(timed(ann_fn))
+        t_snn.append(timed(snn_fn))
+    a, s = statistics.median(t_ann), statistics.median(t_snn)
+    ratio = s / (args.timesteps * a)
+    rows = [
+        (
+            "encoder",
+            f"{model_cfg.name} ({model_cfg.config.num_hidden_layers} blocks, hidden {model_cfg.config.hidden_size})",
+        ),
+        ("batch / T / threads", f"{args.batch} / {args.timesteps} / {args.threads}"),
+        ("malloc keeps freed memory", str(tuned)),
+        ("t_ANN (median, s)", f"{a:.4f}"),
+        (f"t_SNN(T={args.timesteps}) (median, s)", f"{s:.4f}"),
+        ("ratio t_SNN / (T t_ANN)", f"{ratio:.3f}  (target <= 2.0)"),
+        ("calibration + conversion (s)", f"{calib_s:.2f}"),
+    ]
+    width = max(len(k) for k, _ in rows)
+    for k, v in rows:
+        print(f"{k:<{width}}  {v}")
+    if args.json:
+        print(json.dumps({"ratio": ratio, "t_ann_s": a, "t_snn_s": s, "timesteps": args.timesteps,
+                          "batch": args.batch, "threads": args.threads, "calibration_s": calib_s, "malloc_tuned": tuned}))  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()
