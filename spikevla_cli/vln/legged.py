@@ -50,6 +50,10 @@ def build_legged_model(house: House, ctrl, cfg: SimConfig, cam_pos) -> mujoco.Mj
         )
     spec.visual.quality.shadowsize = 0  # software rendering: see scene_xml.py
     spec.visual.quality.offsamples = 0
+    for mat in spec.materials:  # the menagerie floor's reflectance is a second render pass (~2x per frame)
+        mat.reflectance = 0.0
+    for light in spec.lights:
+        light.castshadow = False
     spec.visual.global_.offwidth, spec.visual.global_.offheight = max(cfg.width, 64), max(cfg.height, 64)
     for act in spec.actuators:  # torque motors -> joint PD servos, torque limits kept as force limits
         lo, hi = (float(x) for x in act.ctrlrange)
