@@ -3,7 +3,7 @@
 Life cycle: build the MuJoCo VecEnv and rsl_rl's OnPolicyRunner from the config, optionally resume from
 ``train.resume``, learn in chunks of ``train.save_interval`` iterations (a checkpoint after each chunk, the
 iteration counter continues across resumes), log through :class:`~spikevla_cli.tracking.rslrl.MlflowLogWriter`.
-Ctrl-C writes ``interrupted.pt`` and re-raises, so the dispatcher ends the MLflow run KILLED.
+Ctrl-C (or SIGTERM) writes ``interrupted.pt`` and re-raises, so the dispatcher ends the MLflow run KILLED.
 Checkpoints are rsl_rl's dict plus ``infos["spikevla"]`` (architecture and env config, plain types only),
 so they load with ``torch.load(weights_only=True)``.
 """
@@ -11,6 +11,8 @@ so they load with ``torch.load(weights_only=True)``.
 from __future__ import annotations
 
 import logging
+import signal
+import threading
 import time
 from collections.abc import Mapping
 from pathlib import Path
@@ -152,6 +154,14 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     tracker.set_tags({"spikevla.policy": cfg.policy.name, "spikevla.start_iteration": start})
     t0 = time.time()
     first = True
+
+    def _stop(
+        signum, _frame
+    ):  # SIGTERM (cluster pre-emption, `kill`) takes the Ctrl-C path: checkpoint + KILLED
+        raise KeyboardInterrupt(f"signal {signum}")
+
+    main_thread = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGTERM, _stop) if main_thread else None
     try:
         while runner.current_learning_iteration < total:
             n = min(chunk, total - runner.current_learning_iteration)
@@ -169,6 +179,8 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
         log.warning("interrupted: checkpoint written to %s", ckpt_dir / "interrupted.pt")
         raise
     finally:
+        if main_thread:
+            signal.signal(signal.SIGTERM, previous)
         env.close()
     wall = time.time() - t0
     last = ckpt_dir / "last.pt"

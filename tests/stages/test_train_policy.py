@@ -105,3 +105,22 @@ def test_ctrl_c_saves_checkpoint_and_marks_killed(cli_overrides: list[str], mlfl
     assert (tmp_path / "run" / "checkpoints" / "interrupted.pt").is_file()
     _, runs = _runs(mlflow_uri)
     assert runs[0].info.status == "KILLED"
+
+
+def test_sigterm_takes_the_checkpoint_path(
+    cli_overrides: list[str], mlflow_uri: str, tmp_path: Path, monkeypatch
+):
+    import os
+    import signal
+
+    from rsl_rl.runners import OnPolicyRunner
+
+    def terminated_learn(self, *args, **kwargs):
+        os.kill(os.getpid(), signal.SIGTERM)
+
+    monkeypatch.setattr(OnPolicyRunner, "learn", terminated_learn)
+    assert run_cli(["train-policy", *TINY, *cli_overrides]) == 130
+    assert (tmp_path / "run" / "checkpoints" / "interrupted.pt").is_file()
+    assert signal.getsignal(signal.SIGTERM) is not None  # handler restored, not left pointing at the stage
+    _, runs = _runs(mlflow_uri)
+    assert runs[0].info.status == "KILLED"
