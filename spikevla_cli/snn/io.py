@@ -63,6 +63,11 @@ def save(snn: SpikingModel, path: str | os.PathLike, ann: nn.Module | None = Non
     try:
         save_file(tensors, str(tmp / WEIGHTS), metadata={"format": "spikevla_snn"})
         (tmp / META).write_text(json.dumps(meta, indent=1, default=str))
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o777 & ~umask)  # mkdtemp makes it 0700; the saved model should read like any output
+        for f in (WEIGHTS, META):
+            os.chmod(tmp / f, 0o666 & ~umask)
         old = None
         if path.exists():
             old = path.with_name(f".{path.name}.old-{os.getpid()}")
