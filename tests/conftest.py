@@ -39,6 +39,7 @@ def cli_overrides(tmp_path: Path, mlflow_uri: str) -> list[str]:
 def run_cli(args: Sequence[str]) -> int:
     """Run ``spikevla <args>`` in-process through the real dispatcher and Hydra; returns the exit code."""
     from hydra.core.global_hydra import GlobalHydra
+    from hydra.core.hydra_config import HydraConfig
 
     from spikevla_cli.cli import main
 
@@ -49,4 +50,5 @@ def run_cli(args: Sequence[str]) -> int:
         return int(exc.code or 0)
     finally:
         GlobalHydra.instance().clear()
+        HydraConfig.instance().cfg = None  # no stale job config leaks into the next test
     return 0

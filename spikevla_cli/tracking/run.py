@@ -110,7 +110,9 @@ def _output_dir() -> Path:
     from hydra.core.hydra_config import HydraConfig
 
     if HydraConfig.initialized():
-        return Path(HydraConfig.get().runtime.output_dir)
+        out = OmegaConf.select(HydraConfig.get(), "runtime.output_dir", default=None, throw_on_missing=False)
+        if out:
+            return Path(out)
     return Path(tempfile.mkdtemp(prefix="spikevla-"))
 
 
