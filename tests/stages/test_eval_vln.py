@@ -50,8 +50,6 @@ def test_eval_embedded_oracle_outputs_and_resume(
     ("override", "message"),
     [
         ("benchmark.split=val_nope", "benchmark.split=val_nope"),
-        ("backend.mode=flying", "backend.mode=flying"),
-        ("metrics.dtw=approx", "metrics.dtw=approx"),
         ("benchmark.data_dir=/nonexistent/R2R", "benchmark.data_dir=/nonexistent/R2R"),
     ],
 )
@@ -103,3 +101,21 @@ def test_eval_embedded_legged_cli(cli_overrides, tmp_path: Path, mlflow_uri: str
     assert {"fall_rate", "collisions", "lin_vel_error", "ang_vel_error"} <= set(metrics) and metrics[
         "sr"
     ] == 1.0
+
+
+def test_bad_backend_and_metric_keys_name_themselves() -> None:
+    from hydra import compose, initialize_config_module
+    from hydra.core.global_hydra import GlobalHydra
+
+    from spikevla_cli.errors import SpikevlaError
+    from spikevla_cli.vln.benchmark import load_benchmark, make_env, metrics_kwargs
+
+    GlobalHydra.instance().clear()
+    with initialize_config_module("spikevla_cli.conf", version_base="1.3"):
+        cfg = compose("eval_vln", overrides=["backend.mode=flying", "metrics.dtw=approx"])
+    with pytest.raises(SpikevlaError, match="backend.mode=flying"):
+        make_env(cfg, load_benchmark(cfg.benchmark))
+    from spikevla_cli.vln.metrics import EpisodeMeasures
+
+    with pytest.raises(SpikevlaError, match="metrics.dtw=approx"):
+        EpisodeMeasures(lambda p: 0.0, None, **metrics_kwargs(cfg))

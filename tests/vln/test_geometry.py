@@ -68,12 +68,13 @@ def test_generated_houses_are_deterministic_connected_and_unambiguous() -> None:
         names = [o.name for o in h.landmarks]
         assert len(names) == len(set(names)) and len(names) >= len(h.rooms)
         g = NavGrid(h)
-        centre = lambda r: np.array([(r.bounds[0] + r.bounds[2]) / 2, (r.bounds[1] + r.bounds[3]) / 2])  # noqa: E731
-        # every room has a navigable point reachable from the first room
-        start = next(p for p in g.centers[g.free] if h.room_at(*p) == h.rooms[0].name)
-        for r in h.rooms:
-            pts = g.centers[g.free]
-            inside = [p for p in pts if h.room_at(*p) == r.name]
-            far = min(inside, key=lambda p: np.linalg.norm(p - centre(r)))
-            assert math.isfinite(g.geodesic(far, start)), (h.scene, r.name)
+        pts = g.centers[g.free]
+        start = None
+        for r in h.rooms:  # every room has a navigable cell reachable from the first room's
+            u0, v0, u1, v1 = r.bounds
+            inside = pts[(pts[:, 0] > u0) & (pts[:, 0] < u1) & (pts[:, 1] > v0) & (pts[:, 1] < v1)]
+            assert len(inside), (h.scene, r.name)
+            p = inside[np.argmin(np.linalg.norm(inside - [(u0 + u1) / 2, (v0 + v1) / 2], axis=1))]
+            start = p if start is None else start
+            assert math.isfinite(g.geodesic(p, start)), (h.scene, r.name)
         assert House.from_json(h.to_json()).to_json() == h.to_json()
