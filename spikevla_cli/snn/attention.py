@@ -90,6 +90,15 @@ def _hf_classes() -> tuple[type, ...]:
     return tuple(found)
 
 
+def _linear(weight: torch.Tensor, bias: torch.Tensor | None) -> nn.Linear:
+    """nn.Linear holding copies of ``weight`` (out, in) and ``bias`` (works on any device, meta included)."""
+    lin = nn.Linear(weight.shape[1], weight.shape[0], bias=bias is not None, device="meta")
+    lin.weight = nn.Parameter(weight.detach().clone())
+    if bias is not None:
+        lin.bias = nn.Parameter(bias.detach().clone())
+    return lin
+
+
 class ModularMHA(nn.Module):
     """``nn.MultiheadAttention`` (inference) with explicit q/k/v/out Linears and :class:`AttentionOps`.
 
@@ -100,21 +109,14 @@ class ModularMHA(nn.Module):
         super().__init__()
         if mha.bias_k is not None or mha.add_zero_attn:
             raise ValueError("nn.MultiheadAttention with bias_k/bias_v/add_zero_attn is not supported")
-        e, h = mha.embed_dim, mha.num_heads
-        self.num_heads, self.batch_first = h, mha.batch_first
-        self.q_proj = nn.Linear(e, e, bias=mha.in_proj_bias is not None)
-        self.k_proj = nn.Linear(mha.kdim, e, bias=mha.in_proj_bias is not None)
-        self.v_proj = nn.Linear(mha.vdim, e, bias=mha.in_proj_bias is not None)
-        with torch.no_grad():
-            if mha._qkv_same_embed_dim:
-                wq, wk, wv = mha.in_proj_weight.chunk(3)
-            else:
-                wq, wk, wv = mha.q_proj_weight, mha.k_proj_weight, mha.v_proj_weight
-            for lin, w, i in ((self.q_proj, wq, 0), (self.k_proj, wk, 1), (self.v_proj, wv, 2)):
-                lin.weight.copy_(w)
-                if lin.bias is not None:
-                    lin.bias.copy_(mha.in_proj_bias[i * e : (i + 1) * e])
-        self.to(mha.out_proj.weight)
+        self.num_heads, self.batch_first = mha.num_heads, mha.batch_first
+        if mha._qkv_same_embed_dim:
+            weights = mha.in_proj_weight.chunk(3)
+        else:
+            weights = (mha.q_proj_weight, mha.k_proj_weight, mha.v_proj_weight)
+        bias = mha.in_proj_bias
+        biases = bias.chunk(3) if bias is not None else (None, None, None)
+        self.q_proj, self.k_proj, self.v_proj = (_linear(w, b) for w, b in zip(weights, biases, strict=True))
         self.out_proj = mha.out_proj
         self.ops = AttentionOps()
 

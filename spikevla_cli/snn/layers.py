@@ -146,7 +146,7 @@ class SpikingMatMul(_Recorder):
         if ctx is None:
             return torch.matmul(za, zb)
         with inside_unit():
-            ua, ub = tc.unfold(za, ctx), tc.unfold(zb, ctx)
+            ua, ub = tc.unfold(za, ctx).float(), tc.unfold(zb, ctx).float()
             out = product_wire(ua, ub, self.mode, zero_bias=True)  # operands are spikes: slot 0 is 0
             if ctx.record:
                 self._record(ua, ub, ctx)

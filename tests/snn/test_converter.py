@@ -155,3 +155,51 @@ def test_bad_settings_name_their_key(field: str, value, key: str) -> None:
     with pytest.raises(SpikevlaError, match=key.replace(".", r"\.")):
         ConversionConfig(**{field: value}).validate()
     ConversionConfig(percentile=100.0).validate()  # the closed end of (0, 100]
+
+
+def test_so400m_architecture_converts_structurally() -> None:
+    # SigLIP/SigLIP2 so400m/14 @ 384 (the checkpoints' config.json): 27 blocks + attention-pooling head.
+    cfg = tf.SiglipVisionConfig(hidden_size=1152, intermediate_size=4304, num_hidden_layers=27,
+                                num_attention_heads=16, image_size=384, patch_size=14)  # fmt: skip
+    with torch.device("meta"):
+        model = tf.SiglipVisionModel(cfg)
+    net = prepare(model, ConversionConfig())
+    linears = [m for m in net.modules() if isinstance(m, SpikingLinear)]
+    products = [m for m in net.modules() if isinstance(m, SpikingMatMul)]
+    graded = [m for m in net.modules() if isinstance(m, GradedUnit)]
+    assert len(linears) == 1 + 27 * 6 + 6  # patch conv; q,k,v,o,fc1,fc2 per block; head q,k,v,out,fc1,fc2
+    assert len(products) == 2 * 28  # q k^T and attn v in 27 blocks + the pooling head
+    assert len(graded) == 27 * 4 + 1 + 3  # ln1, ln2, gelu, softmax per block; post-LN; head LN, GELU, softmax
+    neurons = {id(m.neuron) for m in linears}
+    assert len(neurons) == 1 + 27 * 4 + 5  # q/k/v share a neuron; head: q (probe), k+v shared, out, fc1, fc2
+
+
+def test_bf16_tower_converts_and_matches_within_bf16_rounding() -> None:
+    model = _siglip().to(torch.bfloat16)
+    x = {k: v.to(torch.bfloat16) for k, v in _inputs("siglip", model).items()}
+    snn = convert(model, [x], ConversionConfig(timesteps=4, quantizer="identity"), progress=False)
+    with torch.no_grad():
+        ref = model(**x).last_hidden_state.float()
+    got = snn(**x).last_hidden_state
+    assert got.dtype == torch.bfloat16
+    assert torch.allclose(got.float(), ref, atol=0.1, rtol=0.05)
+
+
+def test_positional_tensor_input_and_plain_modules() -> None:
+    net = nn.Sequential(nn.Linear(6, 8), nn.LayerNorm(8), nn.GELU(), nn.Linear(8, 3))
+    x = torch.randn(5, 6)
+    snn = convert(net, [x], ConversionConfig(timesteps=5, quantizer="identity"), progress=False)
+    assert torch.allclose(snn(x), net(x), atol=1e-5)
+
+
+def test_dynamics_are_causal_so_one_long_run_covers_every_shorter_t() -> None:
+    model = _siglip()
+    x = _inputs("siglip", model)
+    snn = convert(model, [x], ConversionConfig(timesteps=8), progress=False)
+    long = snn.simulate(**x, timesteps=8, record=True)
+    long_stats = snn.layer_stats(3)
+    snn.reset_stats()
+    short = snn.simulate(**x, timesteps=3, record=True)
+    a, b = long.decoded(3).last_hidden_state, short.decoded(3).last_hidden_state
+    assert torch.allclose(a, b, atol=1e-5)
+    assert [s.sops for s in snn.layer_stats(3)] == [s.sops for s in long_stats]
