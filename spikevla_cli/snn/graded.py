@@ -37,12 +37,11 @@ class GradedUnit(nn.Module):
         if ctx is None:
             return self.fn(x)
         with inside_unit():
-            # running means in fp32 (a bf16 model would otherwise accumulate rounding over t)
-            c = tc.running_means(tc.unfold(x, ctx).float())  # (T+1, B, ...)
-            fc = self.fn(
-                tc.fold(c).to(x.dtype)
-            )  # F on all T+1 running means at once (time folded into batch)
-            return tc.fold(tc.encode_from_means(tc.unfold(fc, ctx).float())).to(fc.dtype)
+            # running means in >= fp32: a bf16 model would otherwise accumulate rounding over t
+            work = torch.promote_types(x.dtype, torch.float32)
+            c = tc.running_means(tc.unfold(x, ctx).to(work))  # (T+1, B, ...)
+            fc = self.fn(tc.fold(c).to(x.dtype))  # F on all T+1 running means at once: time folded into batch
+            return tc.fold(tc.encode_from_means(tc.unfold(fc, ctx).to(work))).to(fc.dtype)
 
 
 def product_wire(
