@@ -125,17 +125,19 @@ class TrotController:
     def reset(self) -> None:
         self.t0 = None
 
-    def _ik(self, leg: int, x: float, y: float, z: float) -> tuple[float, float, float]:
-        """Foot (x, y, z) relative to the home foot point (z up) -> (hip, thigh, calf) in rad."""
-        side = 1.0 if leg in (0, 2) else -1.0
-        dy = y  # lateral foot shift -> hip roll around the body x axis
-        zz = -self.height + z
-        hip = math.atan2(dy, -zz) * 1.0
-        d_sag = math.hypot(zz, dy)  # leg length projected into the rotated sagittal plane
-        d = min(math.hypot(x, d_sag), 2 * LINK * 0.999)
+    def _ik(self, x: float, y: float, z: float) -> tuple[float, float, float]:
+        """Foot offset (x fwd, y left, z up) from the home foot point -> (hip, thigh, calf) targets in rad.
+
+        Hip roll tilts the leg plane towards ``y``; in that plane the equal-length thigh/calf pair reaches
+        distance d with knee angle ``-acos((d^2 - 2l^2) / 2l^2)`` and thigh ``atan2(-x, d_plane) - calf/2``
+        (positive thigh swings the foot backwards; height 0.265 m at x = y = z = 0 gives home 0 / 0.9 / -1.8).
+        """
+        zz = z - self.height
+        hip = math.atan2(y, -zz)
+        d_plane = math.hypot(zz, y)
+        d = min(math.hypot(x, d_plane), 2 * LINK * 0.999)
         calf = -math.acos(max(-1.0, min(1.0, (d * d - 2 * LINK * LINK) / (2 * LINK * LINK))))
-        thigh = math.atan2(-x, d_sag) - calf / 2
-        del side
+        thigh = math.atan2(-x, d_plane) - calf / 2
         return hip, thigh, calf
 
     def __call__(self, state: RobotState, cmd: np.ndarray) -> np.ndarray:
@@ -158,7 +160,7 @@ class TrotController:
             # stance (s < 0): foot from +stride/2 to -stride/2 under the hip; swing: back to the front, raised
             k = 0.5 - u
             z = self.lift * s if s > 0 else 0.0
-            out[3 * leg : 3 * leg + 3] = self._ik(leg, k * sx, k * sy, z)
+            out[3 * leg : 3 * leg + 3] = self._ik(k * sx, k * sy, z)
         return out
 
 

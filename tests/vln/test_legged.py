@@ -100,3 +100,18 @@ def test_spike_a_checkpoint_drives_the_go2(tmp_path: Path, open_house: Path) -> 
     sim.step(1)
     stats = sim.episode_stats()
     assert stats["controller"] == "spike_a" and stats["sim_time_s"] > 0.5
+
+
+def test_leg_ik_inverts_the_two_link_forward_kinematics() -> None:
+    from spikevla_cli.vln.locomotion import LINK
+
+    home_h = 2 * LINK * math.cos(0.9)
+    assert TrotController(height=home_h)._ik(0.0, 0.0, 0.0) == pytest.approx((0.0, 0.9, -1.8))
+    t = TrotController()
+    for x, y, z in [(0.05, 0.0, 0.0), (-0.06, 0.02, 0.05), (0.0, -0.03, 0.08)]:
+        hip, th, ca = t._ik(x, y, z)
+        # sagittal FK in the hip-rolled plane: foot = -l (sin th + sin(th + ca), cos th + cos(th + ca))
+        fx = -LINK * (math.sin(th) + math.sin(th + ca))
+        fd = LINK * (math.cos(th) + math.cos(th + ca))
+        assert fx == pytest.approx(x, abs=1e-9)
+        assert (fd * math.sin(hip), -fd * math.cos(hip)) == pytest.approx((y, z - t.height), abs=1e-9)
