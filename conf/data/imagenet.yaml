@@ -3,4 +3,4 @@
 name: imagenet
 root: null                    # required: the folder (e.g. ImageNet val)
 num_eval_images: 1000         # feature-MSE images, disjoint from the calibration images
-batch_size: 8                 # the SNN runs (T+1) x batch at once: 17 x 8 so400m passes fit a 40 GB GPU in bf16
+batch_size: 8                 # the SNN runs (T+1) x batch images at once (17 x 8 at T=16); lower it if memory runs out

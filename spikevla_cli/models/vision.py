@@ -86,9 +86,13 @@ def load_pretrained(
             f"{key}: model_type {mtype!r} is not a supported vision tower (siglip, siglip2, vit)"
         )
     _, model_cls = _classes(family)
+    import transformers
+
+    # transformers 5 renamed torch_dtype -> dtype
+    dtype_kw = "dtype" if int(transformers.__version__.split(".")[0]) >= 5 else "torch_dtype"
     try:
         model = model_cls.from_pretrained(
-            source, torch_dtype=dtype_of(dtype), attn_implementation="eager", local_files_only=offline
+            source, attn_implementation="eager", local_files_only=offline, **{dtype_kw: dtype_of(dtype)}
         )
     except (OSError, ValueError) as e:
         raise SpikevlaError(

@@ -9,6 +9,7 @@ one-off ANN/memory metrics and the artifacts (layer_stats.csv, ann2snn_table.md,
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 from pathlib import Path
 
 import torch
@@ -72,6 +73,21 @@ def load_images(cfg: DictConfig, size: int) -> tuple[torch.Tensor, torch.Tensor]
     return images.folder_split(d.root, n_cal, int(d.num_eval_images), size, seed)
 
 
+class _DeviceBatches(Sequence):
+    """Model-input dicts kept on the CPU, moved to ``device`` one batch at a time (ImageNet-size sets)."""
+
+    def __init__(self, batches: list[dict], device: torch.device) -> None:
+        self.batches, self.device = batches, device
+
+    def __len__(self) -> int:
+        return len(self.batches)
+
+    def __getitem__(self, i):
+        if isinstance(i, slice):
+            return _DeviceBatches(self.batches[i], self.device)
+        return {k: v.to(self.device) for k, v in self.batches[i].items()}
+
+
 def run(cfg: DictConfig, tracker) -> dict[str, float]:
     """Convert, evaluate every T in ``snn.timesteps``, log metrics and artifacts; returns headline metrics."""
     steps = timesteps_of(cfg)
@@ -84,8 +100,8 @@ def run(cfg: DictConfig, tracker) -> dict[str, float]:
     ann = build_vision_model(cfg.model, seed=int(cfg.seed)).to(device)
     cal, ev = load_images(cfg, image_size_of(ann))
 
-    def batches(x: torch.Tensor, size: int) -> list[dict]:
-        return [{k: v.to(device) for k, v in model_inputs(ann, b).items()} for b in x.split(size)]
+    def batches(x: torch.Tensor, size: int) -> _DeviceBatches:
+        return _DeviceBatches([model_inputs(ann, b) for b in x.split(size)], device)
 
     cal_batches, ev_batches = (
         batches(cal, int(cfg.calibration.batch_size)),
