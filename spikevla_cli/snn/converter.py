@@ -18,6 +18,7 @@ import importlib
 from collections.abc import Iterable, Sequence
 from dataclasses import asdict, dataclass, field
 
+import torch
 from torch import nn
 
 from spikevla_cli.errors import SpikevlaError
@@ -200,9 +201,12 @@ def convert(
     """
     cfg = (cfg or ConversionConfig()).validate()
     snn = SpikingModel(prepare(model, cfg), cfg)
-    batches = (
-        list(calibration_batches) if not isinstance(calibration_batches, Sequence) else calibration_batches
-    )
+    if isinstance(calibration_batches, torch.Tensor):  # one batch, not a sequence of samples
+        batches: Sequence = [calibration_batches]
+    elif isinstance(calibration_batches, Sequence):
+        batches = calibration_batches
+    else:
+        batches = list(calibration_batches)
     if len(batches) == 0:
         raise SpikevlaError("calibration.num_images=0: need at least one calibration batch")
     spec = CalibrationSpec(cfg.percentile, cfg.granularity, cfg.threshold_scale, cfg.max_samples)
