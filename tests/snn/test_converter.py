@@ -203,3 +203,13 @@ def test_dynamics_are_causal_so_one_long_run_covers_every_shorter_t() -> None:
     a, b = long.decoded(3).last_hidden_state, short.decoded(3).last_hidden_state
     assert torch.allclose(a, b, atol=1e-5)
     assert [s.sops for s in snn.layer_stats(3)] == [s.sops for s in long_stats]
+
+
+def test_expand_and_telescoped_products_give_the_same_model_output() -> None:
+    model = _siglip()
+    x = _inputs("siglip", model)
+    outs = []
+    for mode in ("expand", "telescoped"):
+        snn = convert(model, [x], ConversionConfig(timesteps=6, product_mode=mode), progress=False)
+        outs.append(snn(**x).last_hidden_state)
+    assert torch.allclose(outs[0], outs[1], atol=1e-4)
