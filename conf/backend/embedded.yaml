@@ -15,3 +15,6 @@ legged:                        # backend.mode=legged: NaVILA-Bench's action -> v
   plan_margin: 0.2             # m, the oracle plans on a grid inflated by radius + this (Go2 feet reach ~0.24 m)
   fall_height: 0.15            # m; trunk below this (or tilted > fall_tilt) = a fall, episode ends
   fall_tilt: 1.0               # rad
+  stuck_actions: 40            # end the episode if the trunk stayed within stuck_radius over this many actions
+  stuck_radius: 0.15           # m (NaVILA-Bench stops after 1,000 stationary 50 Hz steps = 20 s = 40 actions)
+  torch_threads: 1             # torch intra-op threads for the 50 Hz policy (2.3 ms vs 57 ms per step here)

@@ -99,7 +99,14 @@ class LeggedSim:
 
     def __init__(self, scenes_dir: str | Path, cfg: SimConfig, legged: DictConfig):
         self.scenes_dir, self.cfg, self.lc = Path(scenes_dir), cfg, legged
-        self.controller = make_controller(str(legged.controller), legged.get("checkpoint"))
+        if legged.get("torch_threads"):  # a 50 Hz policy on a small MLP: extra intra-op threads only contend
+            import torch
+
+            torch.set_num_threads(int(legged.torch_threads))
+        from spikevla_cli.vln.benchmark import resolve_path  # cwd first, then the project root
+
+        ckpt = legged.get("checkpoint")
+        self.controller = make_controller(str(legged.controller), resolve_path(ckpt) if ckpt else None)
         self.controller_name = getattr(self.controller, "name", type(self.controller).__name__)
         self._scene_id = None
         self.timers = {"render": 0.0, "sim": 0.0}
@@ -167,7 +174,15 @@ class LeggedSim:
         self.goal_uv = to_plan(episode.goal_position)
         self.controller.reset()
         self.episode_over = False
-        self.stats = {"fell": 0.0, "collisions": 0.0, "lin_err": 0.0, "ang_err": 0.0, "ctrl_steps": 0}
+        self.stats = {
+            "fell": 0.0,
+            "stuck": 0.0,
+            "collisions": 0.0,
+            "lin_err": 0.0,
+            "ang_err": 0.0,
+            "ctrl_steps": 0,
+        }
+        self._trail: list[np.ndarray] = []
         mujoco.mj_forward(self.model, self.data)
         self._run(np.zeros(3), int(self.lc.settle_steps), track=False)  # settle on the floor
         self.timers["sim"] += time.perf_counter() - t
@@ -191,6 +206,7 @@ class LeggedSim:
         ctrl_dt = self.controller.timestep * self.controller.substeps
         if dur > 0 and not self.episode_over:
             self._run(cmd, int(round(dur / ctrl_dt)))
+            self._check_stuck()
         self.timers["sim"] += time.perf_counter() - t
         return self.observe()
 
@@ -218,6 +234,19 @@ class LeggedSim:
                 break
         self.stats["collisions"] += float(hit)
 
+    def _check_stuck(self) -> None:
+        """End the episode when the trunk stayed within ``stuck_radius`` for ``stuck_actions`` moving actions.
+
+        NaVILA-Bench's stop rule (1,000 stationary 50 Hz steps); a turn sequence of an upright robot is at most
+        12 actions (180 deg), so a window of 40 actions (20 s) only catches a robot that cannot make progress.
+        """
+        self._trail.append(self.uv)
+        n = int(self.lc.stuck_actions)
+        if n > 0 and len(self._trail) >= n:
+            recent = np.asarray(self._trail[-n:])
+            if np.linalg.norm(recent - recent[-1], axis=1).max() < float(self.lc.stuck_radius):
+                self.stats["stuck"], self.episode_over = 1.0, True
+
     def observe(self) -> dict:
         obs: dict = {"heading": wrap(self.heading - math.pi / 2)}
         if self.cfg.shortest_path_sensor:
@@ -237,7 +266,7 @@ class LeggedSim:
 
     def episode_stats(self) -> dict:
         n = max(1, self.stats["ctrl_steps"])
-        return {"fell": self.stats["fell"], "collisions": self.stats["collisions"],
+        return {"fell": self.stats["fell"], "stuck": self.stats["stuck"], "collisions": self.stats["collisions"],
                 "lin_vel_error": self.stats["lin_err"] / n, "ang_vel_error": self.stats["ang_err"] / n,
                 "sim_time_s": float(self.data.time), "controller": self.controller_name}  # fmt: skip
 

@@ -163,6 +163,7 @@ AGGREGATE_KEYS = {
 LEGGED_KEYS = {
     "energy_j": "energy_j",
     "fell": "fall_rate",
+    "stuck": "stuck_rate",
     "collisions": "collisions",
     "lin_vel_error": "lin_vel_error",
     "ang_vel_error": "ang_vel_error",

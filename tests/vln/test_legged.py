@@ -115,3 +115,20 @@ def test_leg_ik_inverts_the_two_link_forward_kinematics() -> None:
         fd = LINK * (math.cos(th) + math.cos(th + ca))
         assert fx == pytest.approx(x, abs=1e-9)
         assert (fd * math.sin(hip), -fd * math.cos(hip)) == pytest.approx((y, z - t.height), abs=1e-9)
+
+
+def test_a_robot_that_cannot_move_ends_the_episode_as_stuck(open_house: Path) -> None:
+    from spikevla_cli.vln.locomotion import HOME
+
+    class Stand(TrotController):  # a real controller that only ever holds the home pose
+        def __call__(self, state, cmd):
+            return HOME.copy()
+
+    sim = _sim(open_house, controller="scripted", stuck_actions=6)
+    sim.controller = Stand()
+    sim.reset(_ep())
+    steps = 0
+    while not sim.episode_over and steps < 10:
+        sim.step(1)
+        steps += 1
+    assert steps == 6 and sim.episode_stats()["stuck"] == 1.0 and sim.episode_stats()["fell"] == 0.0
