@@ -65,6 +65,27 @@ def test_default_model_and_photos_mse_falls_and_energy_rises_with_t(cli_override
     assert all(energy[a] < energy[b] for a, b in zip(steps, steps[1:], strict=False)), energy
 
 
+def test_imagenet_style_folder_runs_end_to_end(cli_overrides, mlflow_uri, tmp_path) -> None:
+    from spikevla_cli.models.images import skimage_photo
+
+    root = tmp_path / "val"
+    for i, name in enumerate(
+        ["astronaut", "coffee", "chelsea", "rocket", "camera", "coins", "moon", "clock"]
+    ):
+        (root / f"n{i % 2:08d}").mkdir(parents=True, exist_ok=True)
+        skimage_photo(name).save(root / f"n{i % 2:08d}" / f"{name}.JPEG")
+    args = [
+        "convert",
+        "experiment=convert_smoke",
+        "data=imagenet",
+        f"data.root={root}",
+        "data.num_eval_images=4",
+    ]
+    assert run_cli([*args, "data.batch_size=4", "save_model=false", *cli_overrides]) == 0
+    run = _run(MlflowClient(mlflow_uri))
+    assert run.data.params["data.name"] == "imagenet" and run.data.metrics["mse"] > 0
+
+
 @pytest.mark.parametrize(
     ("override", "key"),
     [
