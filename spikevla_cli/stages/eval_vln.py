@@ -20,6 +20,7 @@ from spikevla_cli.vln.evaluator import evaluate
 from spikevla_cli.vln.metrics import aggregate
 
 log = logging.getLogger(__name__)
+PER_EPISODE = ("ne", "success", "spl", "ndtw", "path_length", "steps")
 
 
 def _houses(records: list[dict], scenes_dir) -> dict:
@@ -53,6 +54,8 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     stats_path = tracker.output_dir / f"stats_{name}_{cfg.benchmark.split}.json"
     stats_path.write_text(json.dumps(stats, indent=4))
     tracker.log_metrics(stats)
+    for i, rec in enumerate(records):  # per-episode series (step = episode index) for MLflow's charts
+        tracker.log_metrics({f"episode/{k}": float(rec[k]) for k in PER_EPISODE if k in rec}, step=i)
     tracker.log_artifact(out)
     tracker.log_artifact(stats_path)
     if int(cfg.eval.plot_episodes) > 0:

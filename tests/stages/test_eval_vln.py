@@ -32,6 +32,8 @@ def test_eval_embedded_oracle_outputs_and_resume(
     assert set(stats) >= CONTRACT and stats["episodes"] == 3 and stats["sr"] == 1.0
     metrics, run = _metrics(mlflow_uri)
     assert set(metrics) >= CONTRACT and metrics["sr"] == 1.0
+    series = MlflowClient(mlflow_uri).get_metric_history(run.info.run_id, "episode/spl")
+    assert sorted(m.step for m in series) == [0, 1, 2]
     arts = {a.path for a in MlflowClient(mlflow_uri).list_artifacts(run.info.run_id)}
     assert {"episodes.jsonl", "trajectories.png", "stats_oracle_val_unseen.json"} <= arts
     assert any(a.endswith((".mp4", ".gif")) for a in arts)
