@@ -42,6 +42,11 @@ class SimConfig:
 def resolve_scene(scenes_dir: str | Path, scene_id: str) -> tuple[Path, Path]:
     """``scene_id`` (``embedded/house_000/house_000.xml``) -> (MJCF path, layout JSON path); missing -> error."""
     rel = scene_id.removeprefix("data/scene_datasets/")
+    if not rel.endswith(".xml"):
+        raise SpikevlaError(
+            f"scene_id={scene_id}: the embedded backend loads MuJoCo house scenes (.xml); "
+            "MP3D/HM3D scenes need backend=habitat"
+        )
     xml = Path(scenes_dir) / rel
     layout = xml.with_suffix(".json")
     for p in (xml, layout):

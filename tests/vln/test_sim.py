@@ -74,6 +74,8 @@ def test_missing_scene_names_the_file(tmp_path: Path) -> None:
         SpikevlaError, match=r"episode 1: scene_id=embedded/nope/nope.xml: scene file .*nope.xml not found"
     ):
         sim.reset(parse_episode({**_episode([0, 0, 0], 0).raw, "scene_id": "embedded/nope/nope.xml"}, "mem"))
+    with pytest.raises(SpikevlaError, match=r"scene_id=mp3d/x/x.glb: .*need backend=habitat"):
+        sim.reset(parse_episode({**_episode([0, 0, 0], 0).raw, "scene_id": "mp3d/x/x.glb"}, "mem"))
 
 
 def test_render_shape_fov_and_content(tiny_bench: Path) -> None:
