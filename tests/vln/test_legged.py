@@ -132,3 +132,35 @@ def test_a_robot_that_cannot_move_ends_the_episode_as_stuck(open_house: Path) ->
         sim.step(1)
         steps += 1
     assert steps == 6 and sim.episode_stats()["stuck"] == 1.0 and sim.episode_stats()["fell"] == 0.0
+
+
+def test_spike_a_observation_matches_the_policy_env(open_house: Path) -> None:
+    """The 48-d observation built in the house equals the training env's (noise off) for the same state."""
+    import torch
+
+    from spikevla_cli.envs.go2_velocity import Go2VelocityEnv
+    from spikevla_cli.vln.locomotion import HOME
+
+    cfg = OmegaConf.to_container(
+        OmegaConf.load(PROJECT_ROOT / "conf" / "env" / "go2_flat.yaml"), resolve=True
+    )
+    cfg.update(num_envs=1, nthread=1)
+    cfg["noise"]["enabled"] = False
+    cfg["domain_rand"]["enabled"] = False
+    env = Go2VelocityEnv(cfg, 1, seed=0)
+    env.set_commands(np.array([[0.4, -0.1, 0.3]]))
+    rng = np.random.default_rng(0)
+    for _ in range(5):
+        env.step(torch.as_tensor(rng.uniform(-0.3, 0.3, (1, 12)), dtype=torch.float32))
+    theirs = env.get_observations()["actor"][0].numpy()
+    sim = _sim(open_house, controller="scripted")
+    sim.reset(_ep())
+    sim.data.qpos[:] = env.physics.qpos[0]
+    sim.data.qvel[:] = env.physics.qvel[0]
+    import mujoco
+
+    mujoco.mj_forward(sim.model, sim.data)
+    s = sim._state()
+    ours = np.concatenate([s.lin_vel, s.ang_vel, s.gravity, s.q - HOME, s.qd, env.action[0], env.cmd[0]])
+    env.close()
+    assert ours == pytest.approx(theirs.astype(np.float64), abs=1e-5)
