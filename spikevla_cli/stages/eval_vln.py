@@ -33,6 +33,16 @@ def _houses(records: list[dict], scenes_dir) -> dict:
     return out
 
 
+def _signature(cfg: DictConfig) -> dict:
+    """Config that determines the per-episode records (a resumed run must match it)."""
+    from omegaconf import OmegaConf
+
+    c = OmegaConf.to_container(cfg, resolve=True)
+    bench = {k: v for k, v in c["benchmark"].items() if k != "generate"}
+    backend = {k: v for k, v in c["backend"].items() if k not in ("render",)}
+    return {"agent": c["agent"], "benchmark": bench, "backend": backend, "metrics": c["metrics"]}
+
+
 def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     bench = load_benchmark(cfg.benchmark)
     episodes, scenes_dir = select(bench.episodes, cfg.eval.episodes), bench.scenes_dir
@@ -45,6 +55,7 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
             env, agent, episodes, out,
             resume=bool(cfg.eval.resume), max_steps=int(cfg.benchmark.task.max_steps), metrics_kw=metrics_kw,
             video_episodes=int(cfg.eval.video_episodes), progress=bool(cfg.eval.progress),
+            signature=_signature(cfg),
         )  # fmt: skip
     finally:
         if hasattr(env, "close"):

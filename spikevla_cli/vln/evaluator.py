@@ -18,6 +18,7 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
+from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vln.dataset import VLNEpisode
 from spikevla_cli.vln.metrics import EpisodeMeasures
 
@@ -116,18 +117,33 @@ def evaluate(
     metrics_kw: dict | None = None,
     video_episodes: int = 0,
     progress: bool = True,
+    signature: dict | None = None,
 ) -> tuple[list[dict], dict[str, list]]:
     """Evaluate ``agent`` on ``episodes``; returns (records of all requested episodes, {episode_id: frames}).
 
     With ``resume`` the records already in ``out_path`` are reused; without it the file is started afresh.
+    ``signature`` (what produced the records: agent, benchmark, backend, metrics) is kept in
+    ``<out_path>.meta.json``; resuming with a different one is refused instead of mixing two evaluations.
     """
     from tqdm import tqdm
 
     episodes = list(episodes)
     out_path = Path(out_path)
     out_path.parent.mkdir(parents=True, exist_ok=True)
-    if not resume and out_path.exists():
-        out_path.unlink()
+    meta = out_path.with_name(out_path.name + ".meta.json")
+    if not resume:
+        out_path.unlink(missing_ok=True)
+        meta.unlink(missing_ok=True)
+    if signature is not None:
+        sig = json.loads(json.dumps(signature, default=str))
+        if meta.is_file() and out_path.is_file() and json.loads(meta.read_text()) != sig:
+            old = json.loads(meta.read_text())
+            diff = sorted(k for k in set(sig) | set(old) if sig.get(k) != old.get(k))
+            raise SpikevlaError(
+                f"eval.resume=true: {out_path} holds episodes of a different evaluation (differs in "
+                f"{', '.join(diff)}); use another hydra.run.dir or eval.resume=false"
+            )
+        meta.write_text(json.dumps(sig, indent=1))
     done = read_done(out_path)
     todo = [e for e in episodes if e.episode_id not in done]
     videos: dict[str, list] = {}

@@ -88,3 +88,18 @@ def test_kill_9_then_resume_loses_and_duplicates_nothing(tiny_bench: Path, tmp_p
     evaluate(sim, OracleAgent(), eps, out, progress=False)
     ids = [json.loads(line)["episode_id"] for line in out.read_text().splitlines()]
     assert sorted(ids) == sorted(e.episode_id for e in eps) and len(ids) == len(set(ids))
+
+
+def test_resuming_a_different_evaluation_is_refused(tiny_bench: Path, tmp_path: Path) -> None:
+    from spikevla_cli.errors import SpikevlaError
+
+    eps, sim = _setup(tiny_bench)
+    out = tmp_path / "e.jsonl"
+    evaluate(sim, OracleAgent(), eps[:1], out, progress=False, signature={"agent": "oracle"})
+    evaluate(sim, OracleAgent(), eps[:2], out, progress=False, signature={"agent": "oracle"})  # same: resumes
+    with pytest.raises(SpikevlaError, match=r"different evaluation \(differs in agent\)"):
+        evaluate(sim, RandomAgent(), eps, out, progress=False, signature={"agent": "random"})
+    recs, _ = evaluate(
+        sim, RandomAgent(), eps[:1], out, resume=False, progress=False, signature={"agent": "random"}
+    )
+    assert len(out.read_text().splitlines()) == 1
