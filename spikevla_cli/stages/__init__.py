@@ -26,6 +26,7 @@ def execute(stage: Stage, cfg: DictConfig) -> dict[str, float]:
     from spikevla_cli.runtime import resolve_device, seed_everything
 
     task = load_task(stage)
+    logging.getLogger("mlflow").setLevel(logging.WARNING)  # no "creating tables" INFO lines on every run
     try:
         seed_everything(cfg.seed)
         resolve_device(cfg.device)  # fail on a bad device before any compute or run is created

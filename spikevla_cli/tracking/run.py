@@ -144,8 +144,9 @@ def start_run(cfg: DictConfig, stage: str) -> Iterator[TrackedRun]:
     parent = active.info.run_id if active else parent_run_id()
     if parent:
         tags["mlflow.parentRunId"] = parent
-    run_name = cfg.tracking.get("run_name") or None
-    run = client.create_run(exp_id, run_name=run_name, tags=tags)
+    run = client.create_run(
+        exp_id, run_name=cfg.tracking.get("run_name") or _default_run_name(stage), tags=tags
+    )
     tracked = TrackedRun(client, run.info.run_id, _output_dir())
     status = RunStatus.to_string(RunStatus.FINISHED)
     try:
@@ -165,6 +166,19 @@ def start_run(cfg: DictConfig, stage: str) -> Iterator[TrackedRun]:
         raise
     finally:
         client.set_terminated(tracked.run_id, status=status)
+
+
+def _default_run_name(stage: str) -> str:
+    """``convert 12:03:55`` or, in a sweep, ``convert #1 snn.percentile=99.9`` (MLflow's own random names
+    repeat across jobs because every job seeds Python's RNG with the same ``seed``)."""
+    from hydra.core.hydra_config import HydraConfig
+
+    from spikevla_cli.tracking.sweep import in_multirun
+
+    if in_multirun():
+        job = HydraConfig.get().job
+        return f"{stage} #{job.num} {job.override_dirname}".strip()[:250]
+    return f"{stage} {time.strftime('%Y-%m-%d %H:%M:%S')}"
 
 
 def _overrides() -> list[str] | None:

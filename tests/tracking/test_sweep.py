@@ -30,6 +30,7 @@ def test_multirun_has_one_parent_and_a_child_per_job(
     children = [r for r in runs if r.data.tags.get("mlflow.parentRunId") == parents[0].info.run_id]
     assert sorted(r.data.params["snn.percentile"] for r in children) == ["99.0", "99.9"]
     assert all(r.info.status == "FINISHED" for r in children) and len(runs) == 3
+    assert len({r.info.run_name for r in children}) == 2  # distinct names although every job has seed 0
 
 
 def test_failing_sweep_job_does_not_poison_the_sweep(
