@@ -28,7 +28,7 @@ from spikevla_cli.vln.instructions import build_vocab, describe_path, encode
 from spikevla_cli.vln.scene_xml import house_mjcf
 from spikevla_cli.vln.sim import DiscreteSim, SimConfig
 
-VERSION = "embedded-v1"
+VERSION = "embedded-v2"  # v2: furniture drawn from parts (seat, back, legs, ...)
 
 
 @dataclass

@@ -10,6 +10,7 @@ checks are exact (:mod:`spikevla_cli.vln.navgrid`) and the same geometry is writ
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -62,6 +63,7 @@ class Obstacle:
     kind: str = "wall"  # "wall" or a FURNITURE type
     colour: str = ""
     room: str = ""
+    facing: float = 0.0  # plan-frame direction (rad) the furniture's front faces (away from its wall)
 
 
 @dataclass
@@ -252,4 +254,7 @@ def _place(rng, room: Room, colour: str, kind: str, doors, placed: list[Obstacle
         if abs(p.center[0] - cu) < hu + p.size[0] + 0.7 and abs(p.center[1] - cv) < hv + p.size[1] + 0.7:
             return None
     size = (hu, hv, height / 2) if shape == "box" else (min(hu, hv), min(hu, hv), height / 2)
-    return Obstacle(f"{colour} {kind}", shape, (cu, cv), size, COLOURS[colour], kind, colour, room.name)
+    facing = (math.pi / 2, -math.pi / 2, 0.0, math.pi)[side]  # south wall -> faces +v, north -> -v, ...
+    return Obstacle(
+        f"{colour} {kind}", shape, (cu, cv), size, COLOURS[colour], kind, colour, room.name, facing
+    )

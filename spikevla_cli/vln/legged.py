@@ -22,6 +22,7 @@ from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vln.dataset import VLNEpisode
 from spikevla_cli.vln.follower import FORWARD, LEFT, RIGHT, STOP, ShortestPathFollower
 from spikevla_cli.vln.frames import heading_of_yaw, quat_to_yaw, to_habitat, to_plan, wrap
+from spikevla_cli.vln.furniture import furniture_parts
 from spikevla_cli.vln.house import FLOOR_RGB, WALL_H, House
 from spikevla_cli.vln.locomotion import HOME, RobotState, make_controller
 from spikevla_cli.vln.navgrid import NavGrid
@@ -71,11 +72,18 @@ def build_legged_model(house: House, ctrl, cfg: SimConfig, cam_pos) -> mujoco.Mj
             if g.name in ("FL", "FR", "RL", "RR") and "foot_condim" in phys:
                 g.condim = int(phys["foot_condim"])
     wb = spec.worldbody
+    types = {"box": mujoco.mjtGeom.mjGEOM_BOX, "cylinder": mujoco.mjtGeom.mjGEOM_CYLINDER,
+             "sphere": mujoco.mjtGeom.mjGEOM_SPHERE}  # fmt: skip
     for o in house.obstacles:
-        size = [o.size[0], o.size[1], o.size[2]]
-        wb.add_geom(name="house/" + o.name, type=mujoco.mjtGeom.mjGEOM_BOX if o.shape == "box" else
-                    mujoco.mjtGeom.mjGEOM_CYLINDER, size=size if o.shape == "box" else [o.size[0], o.size[2], 0],
-                    pos=[o.center[0], o.center[1], o.size[2]], rgba=[*o.rgb, 1.0], contype=1, conaffinity=1)  # fmt: skip
+        size = list(o.size) if o.shape == "box" else [o.size[0], o.size[2], 0]
+        wall = (
+            o.kind == "wall"
+        )  # furniture: hidden collision footprint (group 3) + visual parts, as scene_xml
+        wb.add_geom(name="house/" + o.name, type=types[o.shape], size=size, pos=[o.center[0], o.center[1], o.size[2]],
+                    rgba=[*o.rgb, 1.0] if wall else [0, 0, 0, 0], group=0 if wall else 3, contype=1, conaffinity=1)  # fmt: skip
+        for k, (typ, pos, psize, rgb) in enumerate([] if wall else furniture_parts(o)):
+            wb.add_geom(name=f"house/{o.name}/{k}", type=types[typ], size=list(psize), pos=list(pos),
+                        rgba=[*rgb, 1.0], contype=0, conaffinity=0, group=1)  # fmt: skip
     W, D = house.extent
     nocol = {
         "contype": 0,

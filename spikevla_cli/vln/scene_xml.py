@@ -10,11 +10,17 @@ from __future__ import annotations
 
 from xml.sax.saxutils import quoteattr
 
+from spikevla_cli.vln.furniture import furniture_parts
 from spikevla_cli.vln.house import FLOOR_RGB, WALL_H, House
 
 
 def _rgba(rgb) -> str:
     return f"{rgb[0]:.3f} {rgb[1]:.3f} {rgb[2]:.3f} 1"
+
+
+def _size(typ: str, s) -> str:
+    n = {"box": 3, "cylinder": 2, "sphere": 1}[typ]
+    return " ".join(f"{x:.3f}" for x in s[:n])
 
 
 def house_mjcf(house: House, width: int = 224, height: int = 224, robot_xml: str = "") -> str:
@@ -37,10 +43,19 @@ def house_mjcf(house: House, width: int = 224, height: int = 224, robot_xml: str
     for o in house.obstacles:
         z = o.size[2]
         size = f"{o.size[0]:.3f} {o.size[1]:.3f} {z:.3f}" if o.shape == "box" else f"{o.size[0]:.3f} {z:.3f}"
+        # walls are seen as they collide; furniture collides with its footprint (hidden group 3) and is seen
+        # through its parts (seat, back, legs, ...)
+        look = f'rgba="{_rgba(o.rgb)}" group="1"' if o.kind == "wall" else 'rgba="0 0 0 0" group="3"'
         geoms.append(
             f'<geom name={quoteattr(o.name)} type="{o.shape}" pos="{o.center[0]:.3f} {o.center[1]:.3f} {z:.3f}" '
-            f'size="{size}" rgba="{_rgba(o.rgb)}" group="1"/>'
+            f'size="{size}" {look}/>'
         )
+        if o.kind != "wall":
+            for k, (typ, pos, psize, rgb) in enumerate(furniture_parts(o)):
+                geoms.append(
+                    f'<geom name={quoteattr(f"{o.name}/{k}")} type="{typ}" pos="{pos[0]:.3f} {pos[1]:.3f} {pos[2]:.3f}" '
+                    f'size="{_size(typ, psize)}" rgba="{_rgba(rgb)}" contype="0" conaffinity="0" group="1"/>'
+                )
     body = "\n    ".join(geoms)
     return f"""<mujoco model="{house.scene}">
   <compiler angle="radian"/>

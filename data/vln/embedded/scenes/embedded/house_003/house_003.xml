@@ -33,14 +33,43 @@
     <geom name="wall_h01_1" type="box" pos="6.947 4.358 1.250" size="0.910 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
     <geom name="wall_h02_0" type="box" pos="8.139 4.358 1.250" size="0.382 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
     <geom name="wall_h02_1" type="box" pos="10.194 4.358 1.250" size="0.773 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
-    <geom name="purple lamp" type="cylinder" pos="0.300 1.999 0.850" size="0.200 0.850" rgba="0.500 0.150 0.650 1" group="1"/>
-    <geom name="blue dresser" type="box" pos="1.365 0.350 0.600" size="0.500 0.250 0.600" rgba="0.120 0.250 0.850 1" group="1"/>
-    <geom name="orange barrel" type="cylinder" pos="6.788 0.450 0.450" size="0.350 0.450" rgba="0.980 0.500 0.050 1" group="1"/>
-    <geom name="white bed" type="box" pos="10.067 1.983 0.300" size="0.750 1.000 0.300" rgba="0.960 0.960 0.960 1" group="1"/>
-    <geom name="white cabinet" type="box" pos="0.350 6.662 0.500" size="0.250 0.500 0.500" rgba="0.960 0.960 0.960 1" group="1"/>
-    <geom name="yellow dresser" type="box" pos="2.961 8.166 0.600" size="0.500 0.250 0.600" rgba="0.950 0.850 0.100 1" group="1"/>
-    <geom name="purple table" type="box" pos="4.764 7.592 0.375" size="0.400 0.650 0.375" rgba="0.500 0.150 0.650 1" group="1"/>
-    <geom name="black table" type="box" pos="9.976 8.016 0.375" size="0.650 0.400 0.375" rgba="0.060 0.060 0.060 1" group="1"/>
+    <geom name="purple lamp" type="cylinder" pos="0.300 1.999 0.850" size="0.200 0.850" rgba="0 0 0 0" group="3"/>
+    <geom name="purple lamp/0" type="cylinder" pos="0.300 1.999 0.020" size="0.140 0.020" rgba="0.275 0.083 0.358 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple lamp/1" type="cylinder" pos="0.300 1.999 0.850" size="0.025 0.850" rgba="0.920 0.920 0.900 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple lamp/2" type="cylinder" pos="0.300 1.999 1.550" size="0.200 0.150" rgba="0.500 0.150 0.650 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue dresser" type="box" pos="1.365 0.350 0.600" size="0.500 0.250 0.600" rgba="0 0 0 0" group="3"/>
+    <geom name="blue dresser/0" type="box" pos="1.365 0.350 0.600" size="0.500 0.250 0.600" rgba="0.120 0.250 0.850 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue dresser/1" type="box" pos="1.365 0.610 0.300" size="0.475 0.012 0.015" rgba="0.066 0.138 0.468 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue dresser/2" type="box" pos="1.365 0.610 0.600" size="0.475 0.012 0.015" rgba="0.066 0.138 0.468 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue dresser/3" type="box" pos="1.365 0.610 0.900" size="0.475 0.012 0.015" rgba="0.066 0.138 0.468 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange barrel" type="cylinder" pos="6.788 0.450 0.450" size="0.350 0.450" rgba="0 0 0 0" group="3"/>
+    <geom name="orange barrel/0" type="cylinder" pos="6.788 0.450 0.450" size="0.350 0.450" rgba="0.980 0.500 0.050 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange barrel/1" type="cylinder" pos="6.788 0.450 0.150" size="0.360 0.025" rgba="0.539 0.275 0.028 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange barrel/2" type="cylinder" pos="6.788 0.450 0.750" size="0.360 0.025" rgba="0.539 0.275 0.028 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white bed" type="box" pos="10.067 1.983 0.300" size="0.750 1.000 0.300" rgba="0 0 0 0" group="3"/>
+    <geom name="white bed/0" type="box" pos="10.017 1.983 0.220" size="0.700 1.000 0.220" rgba="0.960 0.960 0.960 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white bed/1" type="box" pos="10.777 1.983 0.500" size="0.040 1.000 0.500" rgba="0.450 0.300 0.180 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white bed/2" type="box" pos="10.517 1.983 0.500" size="0.150 0.700 0.060" rgba="0.920 0.920 0.900 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white cabinet" type="box" pos="0.350 6.662 0.500" size="0.250 0.500 0.500" rgba="0 0 0 0" group="3"/>
+    <geom name="white cabinet/0" type="box" pos="0.350 6.662 0.500" size="0.250 0.500 0.500" rgba="0.960 0.960 0.960 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white cabinet/1" type="box" pos="0.610 6.662 0.500" size="0.012 0.475 0.015" rgba="0.528 0.528 0.528 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow dresser" type="box" pos="2.961 8.166 0.600" size="0.500 0.250 0.600" rgba="0 0 0 0" group="3"/>
+    <geom name="yellow dresser/0" type="box" pos="2.961 8.166 0.600" size="0.500 0.250 0.600" rgba="0.950 0.850 0.100 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow dresser/1" type="box" pos="2.961 7.906 0.300" size="0.475 0.012 0.015" rgba="0.522 0.468 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow dresser/2" type="box" pos="2.961 7.906 0.600" size="0.475 0.012 0.015" rgba="0.522 0.468 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow dresser/3" type="box" pos="2.961 7.906 0.900" size="0.475 0.012 0.015" rgba="0.522 0.468 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple table" type="box" pos="4.764 7.592 0.375" size="0.400 0.650 0.375" rgba="0 0 0 0" group="3"/>
+    <geom name="purple table/0" type="box" pos="4.764 7.592 0.725" size="0.400 0.650 0.025" rgba="0.500 0.150 0.650 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple table/1" type="box" pos="4.424 7.002 0.350" size="0.030 0.030 0.350" rgba="0.275 0.083 0.358 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple table/2" type="box" pos="5.104 7.002 0.350" size="0.030 0.030 0.350" rgba="0.275 0.083 0.358 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple table/3" type="box" pos="4.424 8.182 0.350" size="0.030 0.030 0.350" rgba="0.275 0.083 0.358 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple table/4" type="box" pos="5.104 8.182 0.350" size="0.030 0.030 0.350" rgba="0.275 0.083 0.358 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black table" type="box" pos="9.976 8.016 0.375" size="0.650 0.400 0.375" rgba="0 0 0 0" group="3"/>
+    <geom name="black table/0" type="box" pos="9.976 8.016 0.725" size="0.650 0.400 0.025" rgba="0.060 0.060 0.060 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black table/1" type="box" pos="9.386 8.356 0.350" size="0.030 0.030 0.350" rgba="0.410 0.410 0.410 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black table/2" type="box" pos="9.386 7.676 0.350" size="0.030 0.030 0.350" rgba="0.410 0.410 0.410 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black table/3" type="box" pos="10.566 8.356 0.350" size="0.030 0.030 0.350" rgba="0.410 0.410 0.410 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black table/4" type="box" pos="10.566 7.676 0.350" size="0.030 0.030 0.350" rgba="0.410 0.410 0.410 1" contype="0" conaffinity="0" group="1"/>
     <camera name="ego" pos="0 0 1.25" fovy="90" mode="fixed"/>
     
   </worldbody>

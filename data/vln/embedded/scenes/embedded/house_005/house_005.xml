@@ -44,17 +44,56 @@
     <geom name="wall_h11_0" type="box" pos="5.008 6.364 1.250" size="1.865 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
     <geom name="wall_h12_0" type="box" pos="7.728 6.364 1.250" size="0.955 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
     <geom name="wall_h12_1" type="box" pos="10.117 6.364 1.250" size="0.534 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
-    <geom name="orange dresser" type="box" pos="0.819 2.849 0.600" size="0.500 0.250 0.600" rgba="0.980 0.500 0.050 1" group="1"/>
-    <geom name="purple desk" type="box" pos="10.201 2.312 0.375" size="0.300 0.600 0.375" rgba="0.500 0.150 0.650 1" group="1"/>
-    <geom name="yellow plant" type="cylinder" pos="9.307 0.400 0.650" size="0.300 0.650" rgba="0.950 0.850 0.100 1" group="1"/>
-    <geom name="orange lamp" type="cylinder" pos="0.300 5.103 0.850" size="0.200 0.850" rgba="0.980 0.500 0.050 1" group="1"/>
-    <geom name="pink lamp" type="cylinder" pos="0.691 3.499 0.850" size="0.200 0.850" rgba="0.980 0.550 0.700 1" group="1"/>
-    <geom name="blue plant" type="cylinder" pos="4.846 5.964 0.650" size="0.300 0.650" rgba="0.120 0.250 0.850 1" group="1"/>
-    <geom name="yellow desk" type="box" pos="10.201 3.955 0.375" size="0.300 0.600 0.375" rgba="0.950 0.850 0.100 1" group="1"/>
-    <geom name="blue bookshelf" type="box" pos="0.300 8.377 0.950" size="0.200 0.600 0.950" rgba="0.120 0.250 0.850 1" group="1"/>
-    <geom name="yellow lamp" type="cylinder" pos="4.153 6.664 0.850" size="0.200 0.850" rgba="0.950 0.850 0.100 1" group="1"/>
-    <geom name="green sofa" type="box" pos="8.009 10.226 0.400" size="0.950 0.425 0.400" rgba="0.120 0.620 0.200 1" group="1"/>
-    <geom name="purple bookshelf" type="box" pos="10.301 9.073 0.950" size="0.200 0.600 0.950" rgba="0.500 0.150 0.650 1" group="1"/>
+    <geom name="orange dresser" type="box" pos="0.819 2.849 0.600" size="0.500 0.250 0.600" rgba="0 0 0 0" group="3"/>
+    <geom name="orange dresser/0" type="box" pos="0.819 2.849 0.600" size="0.500 0.250 0.600" rgba="0.980 0.500 0.050 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange dresser/1" type="box" pos="0.819 2.589 0.300" size="0.475 0.012 0.015" rgba="0.539 0.275 0.028 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange dresser/2" type="box" pos="0.819 2.589 0.600" size="0.475 0.012 0.015" rgba="0.539 0.275 0.028 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange dresser/3" type="box" pos="0.819 2.589 0.900" size="0.475 0.012 0.015" rgba="0.539 0.275 0.028 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple desk" type="box" pos="10.201 2.312 0.375" size="0.300 0.600 0.375" rgba="0 0 0 0" group="3"/>
+    <geom name="purple desk/0" type="box" pos="10.201 2.312 0.725" size="0.300 0.600 0.025" rgba="0.500 0.150 0.650 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple desk/1" type="box" pos="10.201 2.892 0.350" size="0.270 0.020 0.350" rgba="0.275 0.083 0.358 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple desk/2" type="box" pos="10.201 1.732 0.350" size="0.270 0.020 0.350" rgba="0.275 0.083 0.358 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow plant" type="cylinder" pos="9.307 0.400 0.650" size="0.300 0.650" rgba="0 0 0 0" group="3"/>
+    <geom name="yellow plant/0" type="cylinder" pos="9.307 0.400 0.180" size="0.180 0.180" rgba="0.450 0.300 0.180 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow plant/1" type="sphere" pos="9.307 0.400 1.000" size="0.300" rgba="0.950 0.850 0.100 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow plant/2" type="cylinder" pos="9.307 0.400 0.680" size="0.030 0.500" rgba="0.248 0.165 0.099 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange lamp" type="cylinder" pos="0.300 5.103 0.850" size="0.200 0.850" rgba="0 0 0 0" group="3"/>
+    <geom name="orange lamp/0" type="cylinder" pos="0.300 5.103 0.020" size="0.140 0.020" rgba="0.539 0.275 0.028 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange lamp/1" type="cylinder" pos="0.300 5.103 0.850" size="0.025 0.850" rgba="0.920 0.920 0.900 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange lamp/2" type="cylinder" pos="0.300 5.103 1.550" size="0.200 0.150" rgba="0.980 0.500 0.050 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="pink lamp" type="cylinder" pos="0.691 3.499 0.850" size="0.200 0.850" rgba="0 0 0 0" group="3"/>
+    <geom name="pink lamp/0" type="cylinder" pos="0.691 3.499 0.020" size="0.140 0.020" rgba="0.539 0.303 0.385 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="pink lamp/1" type="cylinder" pos="0.691 3.499 0.850" size="0.025 0.850" rgba="0.920 0.920 0.900 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="pink lamp/2" type="cylinder" pos="0.691 3.499 1.550" size="0.200 0.150" rgba="0.980 0.550 0.700 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue plant" type="cylinder" pos="4.846 5.964 0.650" size="0.300 0.650" rgba="0 0 0 0" group="3"/>
+    <geom name="blue plant/0" type="cylinder" pos="4.846 5.964 0.180" size="0.180 0.180" rgba="0.450 0.300 0.180 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue plant/1" type="sphere" pos="4.846 5.964 1.000" size="0.300" rgba="0.120 0.250 0.850 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue plant/2" type="cylinder" pos="4.846 5.964 0.680" size="0.030 0.500" rgba="0.248 0.165 0.099 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow desk" type="box" pos="10.201 3.955 0.375" size="0.300 0.600 0.375" rgba="0 0 0 0" group="3"/>
+    <geom name="yellow desk/0" type="box" pos="10.201 3.955 0.725" size="0.300 0.600 0.025" rgba="0.950 0.850 0.100 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow desk/1" type="box" pos="10.201 4.535 0.350" size="0.270 0.020 0.350" rgba="0.522 0.468 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow desk/2" type="box" pos="10.201 3.375 0.350" size="0.270 0.020 0.350" rgba="0.522 0.468 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue bookshelf" type="box" pos="0.300 8.377 0.950" size="0.200 0.600 0.950" rgba="0 0 0 0" group="3"/>
+    <geom name="blue bookshelf/0" type="box" pos="0.300 8.377 0.950" size="0.200 0.600 0.950" rgba="0.120 0.250 0.850 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue bookshelf/1" type="box" pos="0.510 8.377 0.380" size="0.012 0.570 0.015" rgba="0.066 0.138 0.468 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue bookshelf/2" type="box" pos="0.510 8.377 0.760" size="0.012 0.570 0.015" rgba="0.066 0.138 0.468 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue bookshelf/3" type="box" pos="0.510 8.377 1.140" size="0.012 0.570 0.015" rgba="0.066 0.138 0.468 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue bookshelf/4" type="box" pos="0.510 8.377 1.520" size="0.012 0.570 0.015" rgba="0.066 0.138 0.468 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow lamp" type="cylinder" pos="4.153 6.664 0.850" size="0.200 0.850" rgba="0 0 0 0" group="3"/>
+    <geom name="yellow lamp/0" type="cylinder" pos="4.153 6.664 0.020" size="0.140 0.020" rgba="0.522 0.468 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow lamp/1" type="cylinder" pos="4.153 6.664 0.850" size="0.025 0.850" rgba="0.920 0.920 0.900 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow lamp/2" type="cylinder" pos="4.153 6.664 1.550" size="0.200 0.150" rgba="0.950 0.850 0.100 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green sofa" type="box" pos="8.009 10.226 0.400" size="0.950 0.425 0.400" rgba="0 0 0 0" group="3"/>
+    <geom name="green sofa/0" type="box" pos="8.009 10.176 0.210" size="0.950 0.375 0.210" rgba="0.120 0.620 0.200 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green sofa/1" type="box" pos="8.009 10.551 0.400" size="0.950 0.100 0.400" rgba="0.120 0.620 0.200 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green sofa/2" type="box" pos="7.139 10.176 0.300" size="0.080 0.375 0.300" rgba="0.096 0.496 0.160 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green sofa/3" type="box" pos="8.879 10.176 0.300" size="0.080 0.375 0.300" rgba="0.096 0.496 0.160 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple bookshelf" type="box" pos="10.301 9.073 0.950" size="0.200 0.600 0.950" rgba="0 0 0 0" group="3"/>
+    <geom name="purple bookshelf/0" type="box" pos="10.301 9.073 0.950" size="0.200 0.600 0.950" rgba="0.500 0.150 0.650 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple bookshelf/1" type="box" pos="10.091 9.073 0.380" size="0.012 0.570 0.015" rgba="0.275 0.083 0.358 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple bookshelf/2" type="box" pos="10.091 9.073 0.760" size="0.012 0.570 0.015" rgba="0.275 0.083 0.358 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple bookshelf/3" type="box" pos="10.091 9.073 1.140" size="0.012 0.570 0.015" rgba="0.275 0.083 0.358 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple bookshelf/4" type="box" pos="10.091 9.073 1.520" size="0.012 0.570 0.015" rgba="0.275 0.083 0.358 1" contype="0" conaffinity="0" group="1"/>
     <camera name="ego" pos="0 0 1.25" fovy="90" mode="fixed"/>
     
   </worldbody>

@@ -46,14 +46,43 @@
     <geom name="wall_h11_1" type="box" pos="7.431 7.131 1.250" size="1.001 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
     <geom name="wall_h12_0" type="box" pos="9.391 7.131 1.250" size="1.060 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
     <geom name="wall_h12_1" type="box" pos="11.749 7.131 1.250" size="0.398 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
-    <geom name="white bookshelf" type="box" pos="1.606 0.300 0.950" size="0.600 0.200 0.950" rgba="0.960 0.960 0.960 1" group="1"/>
-    <geom name="red cabinet" type="box" pos="10.377 0.350 0.500" size="0.500 0.250 0.500" rgba="0.850 0.120 0.100 1" group="1"/>
-    <geom name="blue plant" type="cylinder" pos="0.400 5.489 0.650" size="0.300 0.650" rgba="0.120 0.250 0.850 1" group="1"/>
-    <geom name="white barrel" type="cylinder" pos="0.450 9.051 0.450" size="0.350 0.450" rgba="0.960 0.960 0.960 1" group="1"/>
-    <geom name="blue bookshelf" type="box" pos="8.081 8.085 0.950" size="0.200 0.600 0.950" rgba="0.120 0.250 0.850 1" group="1"/>
-    <geom name="orange sofa" type="box" pos="6.627 10.940 0.400" size="0.950 0.425 0.400" rgba="0.980 0.500 0.050 1" group="1"/>
-    <geom name="blue sofa" type="box" pos="10.048 10.940 0.400" size="0.950 0.425 0.400" rgba="0.120 0.250 0.850 1" group="1"/>
-    <geom name="black plant" type="cylinder" pos="9.269 7.531 0.650" size="0.300 0.650" rgba="0.060 0.060 0.060 1" group="1"/>
+    <geom name="white bookshelf" type="box" pos="1.606 0.300 0.950" size="0.600 0.200 0.950" rgba="0 0 0 0" group="3"/>
+    <geom name="white bookshelf/0" type="box" pos="1.606 0.300 0.950" size="0.600 0.200 0.950" rgba="0.960 0.960 0.960 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white bookshelf/1" type="box" pos="1.606 0.510 0.380" size="0.570 0.012 0.015" rgba="0.528 0.528 0.528 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white bookshelf/2" type="box" pos="1.606 0.510 0.760" size="0.570 0.012 0.015" rgba="0.528 0.528 0.528 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white bookshelf/3" type="box" pos="1.606 0.510 1.140" size="0.570 0.012 0.015" rgba="0.528 0.528 0.528 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white bookshelf/4" type="box" pos="1.606 0.510 1.520" size="0.570 0.012 0.015" rgba="0.528 0.528 0.528 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="red cabinet" type="box" pos="10.377 0.350 0.500" size="0.500 0.250 0.500" rgba="0 0 0 0" group="3"/>
+    <geom name="red cabinet/0" type="box" pos="10.377 0.350 0.500" size="0.500 0.250 0.500" rgba="0.850 0.120 0.100 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="red cabinet/1" type="box" pos="10.377 0.610 0.500" size="0.475 0.012 0.015" rgba="0.468 0.066 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue plant" type="cylinder" pos="0.400 5.489 0.650" size="0.300 0.650" rgba="0 0 0 0" group="3"/>
+    <geom name="blue plant/0" type="cylinder" pos="0.400 5.489 0.180" size="0.180 0.180" rgba="0.450 0.300 0.180 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue plant/1" type="sphere" pos="0.400 5.489 1.000" size="0.300" rgba="0.120 0.250 0.850 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue plant/2" type="cylinder" pos="0.400 5.489 0.680" size="0.030 0.500" rgba="0.248 0.165 0.099 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white barrel" type="cylinder" pos="0.450 9.051 0.450" size="0.350 0.450" rgba="0 0 0 0" group="3"/>
+    <geom name="white barrel/0" type="cylinder" pos="0.450 9.051 0.450" size="0.350 0.450" rgba="0.960 0.960 0.960 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white barrel/1" type="cylinder" pos="0.450 9.051 0.150" size="0.360 0.025" rgba="0.528 0.528 0.528 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white barrel/2" type="cylinder" pos="0.450 9.051 0.750" size="0.360 0.025" rgba="0.528 0.528 0.528 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue bookshelf" type="box" pos="8.081 8.085 0.950" size="0.200 0.600 0.950" rgba="0 0 0 0" group="3"/>
+    <geom name="blue bookshelf/0" type="box" pos="8.081 8.085 0.950" size="0.200 0.600 0.950" rgba="0.120 0.250 0.850 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue bookshelf/1" type="box" pos="7.871 8.085 0.380" size="0.012 0.570 0.015" rgba="0.066 0.138 0.468 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue bookshelf/2" type="box" pos="7.871 8.085 0.760" size="0.012 0.570 0.015" rgba="0.066 0.138 0.468 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue bookshelf/3" type="box" pos="7.871 8.085 1.140" size="0.012 0.570 0.015" rgba="0.066 0.138 0.468 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue bookshelf/4" type="box" pos="7.871 8.085 1.520" size="0.012 0.570 0.015" rgba="0.066 0.138 0.468 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange sofa" type="box" pos="6.627 10.940 0.400" size="0.950 0.425 0.400" rgba="0 0 0 0" group="3"/>
+    <geom name="orange sofa/0" type="box" pos="6.627 10.890 0.210" size="0.950 0.375 0.210" rgba="0.980 0.500 0.050 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange sofa/1" type="box" pos="6.627 11.265 0.400" size="0.950 0.100 0.400" rgba="0.980 0.500 0.050 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange sofa/2" type="box" pos="5.757 10.890 0.300" size="0.080 0.375 0.300" rgba="0.784 0.400 0.040 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange sofa/3" type="box" pos="7.497 10.890 0.300" size="0.080 0.375 0.300" rgba="0.784 0.400 0.040 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue sofa" type="box" pos="10.048 10.940 0.400" size="0.950 0.425 0.400" rgba="0 0 0 0" group="3"/>
+    <geom name="blue sofa/0" type="box" pos="10.048 10.890 0.210" size="0.950 0.375 0.210" rgba="0.120 0.250 0.850 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue sofa/1" type="box" pos="10.048 11.265 0.400" size="0.950 0.100 0.400" rgba="0.120 0.250 0.850 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue sofa/2" type="box" pos="9.178 10.890 0.300" size="0.080 0.375 0.300" rgba="0.096 0.200 0.680 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue sofa/3" type="box" pos="10.918 10.890 0.300" size="0.080 0.375 0.300" rgba="0.096 0.200 0.680 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black plant" type="cylinder" pos="9.269 7.531 0.650" size="0.300 0.650" rgba="0 0 0 0" group="3"/>
+    <geom name="black plant/0" type="cylinder" pos="9.269 7.531 0.180" size="0.180 0.180" rgba="0.450 0.300 0.180 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black plant/1" type="sphere" pos="9.269 7.531 1.000" size="0.300" rgba="0.060 0.060 0.060 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black plant/2" type="cylinder" pos="9.269 7.531 0.680" size="0.030 0.500" rgba="0.248 0.165 0.099 1" contype="0" conaffinity="0" group="1"/>
     <camera name="ego" pos="0 0 1.25" fovy="90" mode="fixed"/>
     
   </worldbody>

@@ -32,13 +32,39 @@
     <geom name="wall_h01_1" type="box" pos="6.909 3.063 1.250" size="0.322 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
     <geom name="wall_h02_0" type="box" pos="8.587 3.063 1.250" size="1.456 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
     <geom name="wall_h02_1" type="box" pos="11.257 3.063 1.250" size="0.313 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
-    <geom name="green barrel" type="cylinder" pos="0.721 0.450 0.450" size="0.350 0.450" rgba="0.120 0.620 0.200 1" group="1"/>
-    <geom name="green desk" type="box" pos="6.404 0.400 0.375" size="0.600 0.300 0.375" rgba="0.120 0.620 0.200 1" group="1"/>
-    <geom name="orange table" type="box" pos="4.052 1.164 0.375" size="0.400 0.650 0.375" rgba="0.980 0.500 0.050 1" group="1"/>
-    <geom name="white armchair" type="box" pos="7.731 1.268 0.450" size="0.450 0.450 0.450" rgba="0.960 0.960 0.960 1" group="1"/>
-    <geom name="black armchair" type="box" pos="10.970 1.063 0.450" size="0.450 0.450 0.450" rgba="0.060 0.060 0.060 1" group="1"/>
-    <geom name="pink bookshelf" type="box" pos="2.625 5.811 0.950" size="0.600 0.200 0.950" rgba="0.980 0.550 0.700 1" group="1"/>
-    <geom name="green cabinet" type="box" pos="9.459 5.761 0.500" size="0.500 0.250 0.500" rgba="0.120 0.620 0.200 1" group="1"/>
+    <geom name="green barrel" type="cylinder" pos="0.721 0.450 0.450" size="0.350 0.450" rgba="0 0 0 0" group="3"/>
+    <geom name="green barrel/0" type="cylinder" pos="0.721 0.450 0.450" size="0.350 0.450" rgba="0.120 0.620 0.200 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green barrel/1" type="cylinder" pos="0.721 0.450 0.150" size="0.360 0.025" rgba="0.066 0.341 0.110 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green barrel/2" type="cylinder" pos="0.721 0.450 0.750" size="0.360 0.025" rgba="0.066 0.341 0.110 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green desk" type="box" pos="6.404 0.400 0.375" size="0.600 0.300 0.375" rgba="0 0 0 0" group="3"/>
+    <geom name="green desk/0" type="box" pos="6.404 0.400 0.725" size="0.600 0.300 0.025" rgba="0.120 0.620 0.200 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green desk/1" type="box" pos="6.984 0.400 0.350" size="0.020 0.270 0.350" rgba="0.066 0.341 0.110 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green desk/2" type="box" pos="5.824 0.400 0.350" size="0.020 0.270 0.350" rgba="0.066 0.341 0.110 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange table" type="box" pos="4.052 1.164 0.375" size="0.400 0.650 0.375" rgba="0 0 0 0" group="3"/>
+    <geom name="orange table/0" type="box" pos="4.052 1.164 0.725" size="0.400 0.650 0.025" rgba="0.980 0.500 0.050 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange table/1" type="box" pos="3.712 0.574 0.350" size="0.030 0.030 0.350" rgba="0.539 0.275 0.028 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange table/2" type="box" pos="4.392 0.574 0.350" size="0.030 0.030 0.350" rgba="0.539 0.275 0.028 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange table/3" type="box" pos="3.712 1.754 0.350" size="0.030 0.030 0.350" rgba="0.539 0.275 0.028 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange table/4" type="box" pos="4.392 1.754 0.350" size="0.030 0.030 0.350" rgba="0.539 0.275 0.028 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white armchair" type="box" pos="7.731 1.268 0.450" size="0.450 0.450 0.450" rgba="0 0 0 0" group="3"/>
+    <geom name="white armchair/0" type="box" pos="7.781 1.268 0.210" size="0.400 0.450 0.210" rgba="0.960 0.960 0.960 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white armchair/1" type="box" pos="7.381 1.268 0.450" size="0.100 0.450 0.450" rgba="0.960 0.960 0.960 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white armchair/2" type="box" pos="7.781 0.898 0.300" size="0.400 0.080 0.300" rgba="0.768 0.768 0.768 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white armchair/3" type="box" pos="7.781 1.638 0.300" size="0.400 0.080 0.300" rgba="0.768 0.768 0.768 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black armchair" type="box" pos="10.970 1.063 0.450" size="0.450 0.450 0.450" rgba="0 0 0 0" group="3"/>
+    <geom name="black armchair/0" type="box" pos="10.920 1.063 0.210" size="0.400 0.450 0.210" rgba="0.060 0.060 0.060 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black armchair/1" type="box" pos="11.320 1.063 0.450" size="0.100 0.450 0.450" rgba="0.060 0.060 0.060 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black armchair/2" type="box" pos="10.920 1.433 0.300" size="0.400 0.080 0.300" rgba="0.410 0.410 0.410 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black armchair/3" type="box" pos="10.920 0.693 0.300" size="0.400 0.080 0.300" rgba="0.410 0.410 0.410 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="pink bookshelf" type="box" pos="2.625 5.811 0.950" size="0.600 0.200 0.950" rgba="0 0 0 0" group="3"/>
+    <geom name="pink bookshelf/0" type="box" pos="2.625 5.811 0.950" size="0.600 0.200 0.950" rgba="0.980 0.550 0.700 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="pink bookshelf/1" type="box" pos="2.625 5.601 0.380" size="0.570 0.012 0.015" rgba="0.539 0.303 0.385 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="pink bookshelf/2" type="box" pos="2.625 5.601 0.760" size="0.570 0.012 0.015" rgba="0.539 0.303 0.385 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="pink bookshelf/3" type="box" pos="2.625 5.601 1.140" size="0.570 0.012 0.015" rgba="0.539 0.303 0.385 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="pink bookshelf/4" type="box" pos="2.625 5.601 1.520" size="0.570 0.012 0.015" rgba="0.539 0.303 0.385 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green cabinet" type="box" pos="9.459 5.761 0.500" size="0.500 0.250 0.500" rgba="0 0 0 0" group="3"/>
+    <geom name="green cabinet/0" type="box" pos="9.459 5.761 0.500" size="0.500 0.250 0.500" rgba="0.120 0.620 0.200 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green cabinet/1" type="box" pos="9.459 5.501 0.500" size="0.475 0.012 0.015" rgba="0.066 0.341 0.110 1" contype="0" conaffinity="0" group="1"/>
     <camera name="ego" pos="0 0 1.25" fovy="90" mode="fixed"/>
     
   </worldbody>

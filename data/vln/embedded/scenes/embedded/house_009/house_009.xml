@@ -34,15 +34,48 @@
     <geom name="wall_h01_1" type="box" pos="6.190 3.856 1.250" size="0.410 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
     <geom name="wall_h02_0" type="box" pos="7.322 3.856 1.250" size="0.822 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
     <geom name="wall_h02_1" type="box" pos="9.750 3.856 1.250" size="0.706 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
-    <geom name="purple desk" type="box" pos="0.400 1.259 0.375" size="0.300 0.600 0.375" rgba="0.500 0.150 0.650 1" group="1"/>
-    <geom name="yellow lamp" type="cylinder" pos="6.250 0.400 0.850" size="0.200 0.850" rgba="0.950 0.850 0.100 1" group="1"/>
-    <geom name="pink lamp" type="cylinder" pos="9.825 0.300 0.850" size="0.200 0.850" rgba="0.980 0.550 0.700 1" group="1"/>
-    <geom name="purple table" type="box" pos="8.079 0.500 0.375" size="0.650 0.400 0.375" rgba="0.500 0.150 0.650 1" group="1"/>
-    <geom name="orange lamp" type="cylinder" pos="0.300 5.412 0.850" size="0.200 0.850" rgba="0.980 0.500 0.050 1" group="1"/>
-    <geom name="pink cabinet" type="box" pos="1.636 7.301 0.500" size="0.500 0.250 0.500" rgba="0.980 0.550 0.700 1" group="1"/>
-    <geom name="black bookshelf" type="box" pos="4.699 7.351 0.950" size="0.600 0.200 0.950" rgba="0.060 0.060 0.060 1" group="1"/>
-    <geom name="orange bookshelf" type="box" pos="7.403 7.351 0.950" size="0.600 0.200 0.950" rgba="0.980 0.500 0.050 1" group="1"/>
-    <geom name="white dresser" type="box" pos="9.399 7.301 0.600" size="0.500 0.250 0.600" rgba="0.960 0.960 0.960 1" group="1"/>
+    <geom name="purple desk" type="box" pos="0.400 1.259 0.375" size="0.300 0.600 0.375" rgba="0 0 0 0" group="3"/>
+    <geom name="purple desk/0" type="box" pos="0.400 1.259 0.725" size="0.300 0.600 0.025" rgba="0.500 0.150 0.650 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple desk/1" type="box" pos="0.400 0.679 0.350" size="0.270 0.020 0.350" rgba="0.275 0.083 0.358 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple desk/2" type="box" pos="0.400 1.839 0.350" size="0.270 0.020 0.350" rgba="0.275 0.083 0.358 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow lamp" type="cylinder" pos="6.250 0.400 0.850" size="0.200 0.850" rgba="0 0 0 0" group="3"/>
+    <geom name="yellow lamp/0" type="cylinder" pos="6.250 0.400 0.020" size="0.140 0.020" rgba="0.522 0.468 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow lamp/1" type="cylinder" pos="6.250 0.400 0.850" size="0.025 0.850" rgba="0.920 0.920 0.900 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow lamp/2" type="cylinder" pos="6.250 0.400 1.550" size="0.200 0.150" rgba="0.950 0.850 0.100 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="pink lamp" type="cylinder" pos="9.825 0.300 0.850" size="0.200 0.850" rgba="0 0 0 0" group="3"/>
+    <geom name="pink lamp/0" type="cylinder" pos="9.825 0.300 0.020" size="0.140 0.020" rgba="0.539 0.303 0.385 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="pink lamp/1" type="cylinder" pos="9.825 0.300 0.850" size="0.025 0.850" rgba="0.920 0.920 0.900 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="pink lamp/2" type="cylinder" pos="9.825 0.300 1.550" size="0.200 0.150" rgba="0.980 0.550 0.700 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple table" type="box" pos="8.079 0.500 0.375" size="0.650 0.400 0.375" rgba="0 0 0 0" group="3"/>
+    <geom name="purple table/0" type="box" pos="8.079 0.500 0.725" size="0.650 0.400 0.025" rgba="0.500 0.150 0.650 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple table/1" type="box" pos="8.669 0.160 0.350" size="0.030 0.030 0.350" rgba="0.275 0.083 0.358 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple table/2" type="box" pos="8.669 0.840 0.350" size="0.030 0.030 0.350" rgba="0.275 0.083 0.358 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple table/3" type="box" pos="7.489 0.160 0.350" size="0.030 0.030 0.350" rgba="0.275 0.083 0.358 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="purple table/4" type="box" pos="7.489 0.840 0.350" size="0.030 0.030 0.350" rgba="0.275 0.083 0.358 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange lamp" type="cylinder" pos="0.300 5.412 0.850" size="0.200 0.850" rgba="0 0 0 0" group="3"/>
+    <geom name="orange lamp/0" type="cylinder" pos="0.300 5.412 0.020" size="0.140 0.020" rgba="0.539 0.275 0.028 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange lamp/1" type="cylinder" pos="0.300 5.412 0.850" size="0.025 0.850" rgba="0.920 0.920 0.900 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange lamp/2" type="cylinder" pos="0.300 5.412 1.550" size="0.200 0.150" rgba="0.980 0.500 0.050 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="pink cabinet" type="box" pos="1.636 7.301 0.500" size="0.500 0.250 0.500" rgba="0 0 0 0" group="3"/>
+    <geom name="pink cabinet/0" type="box" pos="1.636 7.301 0.500" size="0.500 0.250 0.500" rgba="0.980 0.550 0.700 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="pink cabinet/1" type="box" pos="1.636 7.041 0.500" size="0.475 0.012 0.015" rgba="0.539 0.303 0.385 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black bookshelf" type="box" pos="4.699 7.351 0.950" size="0.600 0.200 0.950" rgba="0 0 0 0" group="3"/>
+    <geom name="black bookshelf/0" type="box" pos="4.699 7.351 0.950" size="0.600 0.200 0.950" rgba="0.060 0.060 0.060 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black bookshelf/1" type="box" pos="4.699 7.141 0.380" size="0.570 0.012 0.015" rgba="0.410 0.410 0.410 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black bookshelf/2" type="box" pos="4.699 7.141 0.760" size="0.570 0.012 0.015" rgba="0.410 0.410 0.410 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black bookshelf/3" type="box" pos="4.699 7.141 1.140" size="0.570 0.012 0.015" rgba="0.410 0.410 0.410 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black bookshelf/4" type="box" pos="4.699 7.141 1.520" size="0.570 0.012 0.015" rgba="0.410 0.410 0.410 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange bookshelf" type="box" pos="7.403 7.351 0.950" size="0.600 0.200 0.950" rgba="0 0 0 0" group="3"/>
+    <geom name="orange bookshelf/0" type="box" pos="7.403 7.351 0.950" size="0.600 0.200 0.950" rgba="0.980 0.500 0.050 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange bookshelf/1" type="box" pos="7.403 7.141 0.380" size="0.570 0.012 0.015" rgba="0.539 0.275 0.028 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange bookshelf/2" type="box" pos="7.403 7.141 0.760" size="0.570 0.012 0.015" rgba="0.539 0.275 0.028 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange bookshelf/3" type="box" pos="7.403 7.141 1.140" size="0.570 0.012 0.015" rgba="0.539 0.275 0.028 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="orange bookshelf/4" type="box" pos="7.403 7.141 1.520" size="0.570 0.012 0.015" rgba="0.539 0.275 0.028 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white dresser" type="box" pos="9.399 7.301 0.600" size="0.500 0.250 0.600" rgba="0 0 0 0" group="3"/>
+    <geom name="white dresser/0" type="box" pos="9.399 7.301 0.600" size="0.500 0.250 0.600" rgba="0.960 0.960 0.960 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white dresser/1" type="box" pos="9.399 7.041 0.300" size="0.475 0.012 0.015" rgba="0.528 0.528 0.528 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white dresser/2" type="box" pos="9.399 7.041 0.600" size="0.475 0.012 0.015" rgba="0.528 0.528 0.528 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white dresser/3" type="box" pos="9.399 7.041 0.900" size="0.475 0.012 0.015" rgba="0.528 0.528 0.528 1" contype="0" conaffinity="0" group="1"/>
     <camera name="ego" pos="0 0 1.25" fovy="90" mode="fixed"/>
     
   </worldbody>

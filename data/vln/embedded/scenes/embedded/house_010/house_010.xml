@@ -45,19 +45,69 @@
     <geom name="wall_h11_1" type="box" pos="7.576 8.888 1.250" size="0.943 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
     <geom name="wall_h12_0" type="box" pos="9.506 8.888 1.250" size="1.087 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
     <geom name="wall_h12_1" type="box" pos="12.205 8.888 1.250" size="0.713 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
-    <geom name="yellow lamp" type="cylinder" pos="0.300 1.513 0.850" size="0.200 0.850" rgba="0.950 0.850 0.100 1" group="1"/>
-    <geom name="black lamp" type="cylinder" pos="0.370 4.189 0.850" size="0.200 0.850" rgba="0.060 0.060 0.060 1" group="1"/>
-    <geom name="white bed" type="box" pos="5.294 2.106 0.300" size="0.750 1.000 0.300" rgba="0.960 0.960 0.960 1" group="1"/>
-    <geom name="red dresser" type="box" pos="11.814 0.350 0.600" size="0.500 0.250 0.600" rgba="0.850 0.120 0.100 1" group="1"/>
-    <geom name="yellow bookshelf" type="box" pos="0.300 7.807 0.950" size="0.200 0.600 0.950" rgba="0.950 0.850 0.100 1" group="1"/>
-    <geom name="white barrel" type="cylinder" pos="8.019 5.839 0.450" size="0.350 0.450" rgba="0.960 0.960 0.960 1" group="1"/>
-    <geom name="yellow armchair" type="box" pos="12.318 5.760 0.450" size="0.450 0.450 0.450" rgba="0.950 0.850 0.100 1" group="1"/>
-    <geom name="red bookshelf" type="box" pos="8.769 5.591 0.950" size="0.200 0.600 0.950" rgba="0.850 0.120 0.100 1" group="1"/>
-    <geom name="green bookshelf" type="box" pos="3.414 12.631 0.950" size="0.600 0.200 0.950" rgba="0.120 0.620 0.200 1" group="1"/>
-    <geom name="white sofa" type="box" pos="0.525 10.285 0.400" size="0.425 0.950 0.400" rgba="0.960 0.960 0.960 1" group="1"/>
-    <geom name="pink dresser" type="box" pos="0.891 12.581 0.600" size="0.500 0.250 0.600" rgba="0.980 0.550 0.700 1" group="1"/>
-    <geom name="black barrel" type="cylinder" pos="8.019 12.129 0.450" size="0.350 0.450" rgba="0.060 0.060 0.060 1" group="1"/>
-    <geom name="yellow dresser" type="box" pos="11.355 12.581 0.600" size="0.500 0.250 0.600" rgba="0.950 0.850 0.100 1" group="1"/>
+    <geom name="yellow lamp" type="cylinder" pos="0.300 1.513 0.850" size="0.200 0.850" rgba="0 0 0 0" group="3"/>
+    <geom name="yellow lamp/0" type="cylinder" pos="0.300 1.513 0.020" size="0.140 0.020" rgba="0.522 0.468 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow lamp/1" type="cylinder" pos="0.300 1.513 0.850" size="0.025 0.850" rgba="0.920 0.920 0.900 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow lamp/2" type="cylinder" pos="0.300 1.513 1.550" size="0.200 0.150" rgba="0.950 0.850 0.100 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black lamp" type="cylinder" pos="0.370 4.189 0.850" size="0.200 0.850" rgba="0 0 0 0" group="3"/>
+    <geom name="black lamp/0" type="cylinder" pos="0.370 4.189 0.020" size="0.140 0.020" rgba="0.410 0.410 0.410 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black lamp/1" type="cylinder" pos="0.370 4.189 0.850" size="0.025 0.850" rgba="0.920 0.920 0.900 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black lamp/2" type="cylinder" pos="0.370 4.189 1.550" size="0.200 0.150" rgba="0.060 0.060 0.060 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white bed" type="box" pos="5.294 2.106 0.300" size="0.750 1.000 0.300" rgba="0 0 0 0" group="3"/>
+    <geom name="white bed/0" type="box" pos="5.344 2.106 0.220" size="0.700 1.000 0.220" rgba="0.960 0.960 0.960 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white bed/1" type="box" pos="4.584 2.106 0.500" size="0.040 1.000 0.500" rgba="0.450 0.300 0.180 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white bed/2" type="box" pos="4.844 2.106 0.500" size="0.150 0.700 0.060" rgba="0.920 0.920 0.900 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="red dresser" type="box" pos="11.814 0.350 0.600" size="0.500 0.250 0.600" rgba="0 0 0 0" group="3"/>
+    <geom name="red dresser/0" type="box" pos="11.814 0.350 0.600" size="0.500 0.250 0.600" rgba="0.850 0.120 0.100 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="red dresser/1" type="box" pos="11.814 0.610 0.300" size="0.475 0.012 0.015" rgba="0.468 0.066 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="red dresser/2" type="box" pos="11.814 0.610 0.600" size="0.475 0.012 0.015" rgba="0.468 0.066 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="red dresser/3" type="box" pos="11.814 0.610 0.900" size="0.475 0.012 0.015" rgba="0.468 0.066 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow bookshelf" type="box" pos="0.300 7.807 0.950" size="0.200 0.600 0.950" rgba="0 0 0 0" group="3"/>
+    <geom name="yellow bookshelf/0" type="box" pos="0.300 7.807 0.950" size="0.200 0.600 0.950" rgba="0.950 0.850 0.100 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow bookshelf/1" type="box" pos="0.510 7.807 0.380" size="0.012 0.570 0.015" rgba="0.522 0.468 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow bookshelf/2" type="box" pos="0.510 7.807 0.760" size="0.012 0.570 0.015" rgba="0.522 0.468 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow bookshelf/3" type="box" pos="0.510 7.807 1.140" size="0.012 0.570 0.015" rgba="0.522 0.468 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow bookshelf/4" type="box" pos="0.510 7.807 1.520" size="0.012 0.570 0.015" rgba="0.522 0.468 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white barrel" type="cylinder" pos="8.019 5.839 0.450" size="0.350 0.450" rgba="0 0 0 0" group="3"/>
+    <geom name="white barrel/0" type="cylinder" pos="8.019 5.839 0.450" size="0.350 0.450" rgba="0.960 0.960 0.960 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white barrel/1" type="cylinder" pos="8.019 5.839 0.150" size="0.360 0.025" rgba="0.528 0.528 0.528 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white barrel/2" type="cylinder" pos="8.019 5.839 0.750" size="0.360 0.025" rgba="0.528 0.528 0.528 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow armchair" type="box" pos="12.318 5.760 0.450" size="0.450 0.450 0.450" rgba="0 0 0 0" group="3"/>
+    <geom name="yellow armchair/0" type="box" pos="12.268 5.760 0.210" size="0.400 0.450 0.210" rgba="0.950 0.850 0.100 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow armchair/1" type="box" pos="12.668 5.760 0.450" size="0.100 0.450 0.450" rgba="0.950 0.850 0.100 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow armchair/2" type="box" pos="12.268 6.130 0.300" size="0.400 0.080 0.300" rgba="0.760 0.680 0.080 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow armchair/3" type="box" pos="12.268 5.390 0.300" size="0.400 0.080 0.300" rgba="0.760 0.680 0.080 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="red bookshelf" type="box" pos="8.769 5.591 0.950" size="0.200 0.600 0.950" rgba="0 0 0 0" group="3"/>
+    <geom name="red bookshelf/0" type="box" pos="8.769 5.591 0.950" size="0.200 0.600 0.950" rgba="0.850 0.120 0.100 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="red bookshelf/1" type="box" pos="8.979 5.591 0.380" size="0.012 0.570 0.015" rgba="0.468 0.066 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="red bookshelf/2" type="box" pos="8.979 5.591 0.760" size="0.012 0.570 0.015" rgba="0.468 0.066 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="red bookshelf/3" type="box" pos="8.979 5.591 1.140" size="0.012 0.570 0.015" rgba="0.468 0.066 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="red bookshelf/4" type="box" pos="8.979 5.591 1.520" size="0.012 0.570 0.015" rgba="0.468 0.066 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green bookshelf" type="box" pos="3.414 12.631 0.950" size="0.600 0.200 0.950" rgba="0 0 0 0" group="3"/>
+    <geom name="green bookshelf/0" type="box" pos="3.414 12.631 0.950" size="0.600 0.200 0.950" rgba="0.120 0.620 0.200 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green bookshelf/1" type="box" pos="3.414 12.421 0.380" size="0.570 0.012 0.015" rgba="0.066 0.341 0.110 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green bookshelf/2" type="box" pos="3.414 12.421 0.760" size="0.570 0.012 0.015" rgba="0.066 0.341 0.110 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green bookshelf/3" type="box" pos="3.414 12.421 1.140" size="0.570 0.012 0.015" rgba="0.066 0.341 0.110 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green bookshelf/4" type="box" pos="3.414 12.421 1.520" size="0.570 0.012 0.015" rgba="0.066 0.341 0.110 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white sofa" type="box" pos="0.525 10.285 0.400" size="0.425 0.950 0.400" rgba="0 0 0 0" group="3"/>
+    <geom name="white sofa/0" type="box" pos="0.575 10.285 0.210" size="0.375 0.950 0.210" rgba="0.960 0.960 0.960 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white sofa/1" type="box" pos="0.200 10.285 0.400" size="0.100 0.950 0.400" rgba="0.960 0.960 0.960 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white sofa/2" type="box" pos="0.575 9.415 0.300" size="0.375 0.080 0.300" rgba="0.768 0.768 0.768 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="white sofa/3" type="box" pos="0.575 11.155 0.300" size="0.375 0.080 0.300" rgba="0.768 0.768 0.768 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="pink dresser" type="box" pos="0.891 12.581 0.600" size="0.500 0.250 0.600" rgba="0 0 0 0" group="3"/>
+    <geom name="pink dresser/0" type="box" pos="0.891 12.581 0.600" size="0.500 0.250 0.600" rgba="0.980 0.550 0.700 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="pink dresser/1" type="box" pos="0.891 12.321 0.300" size="0.475 0.012 0.015" rgba="0.539 0.303 0.385 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="pink dresser/2" type="box" pos="0.891 12.321 0.600" size="0.475 0.012 0.015" rgba="0.539 0.303 0.385 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="pink dresser/3" type="box" pos="0.891 12.321 0.900" size="0.475 0.012 0.015" rgba="0.539 0.303 0.385 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black barrel" type="cylinder" pos="8.019 12.129 0.450" size="0.350 0.450" rgba="0 0 0 0" group="3"/>
+    <geom name="black barrel/0" type="cylinder" pos="8.019 12.129 0.450" size="0.350 0.450" rgba="0.060 0.060 0.060 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black barrel/1" type="cylinder" pos="8.019 12.129 0.150" size="0.360 0.025" rgba="0.410 0.410 0.410 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black barrel/2" type="cylinder" pos="8.019 12.129 0.750" size="0.360 0.025" rgba="0.410 0.410 0.410 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow dresser" type="box" pos="11.355 12.581 0.600" size="0.500 0.250 0.600" rgba="0 0 0 0" group="3"/>
+    <geom name="yellow dresser/0" type="box" pos="11.355 12.581 0.600" size="0.500 0.250 0.600" rgba="0.950 0.850 0.100 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow dresser/1" type="box" pos="11.355 12.321 0.300" size="0.475 0.012 0.015" rgba="0.522 0.468 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow dresser/2" type="box" pos="11.355 12.321 0.600" size="0.475 0.012 0.015" rgba="0.522 0.468 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="yellow dresser/3" type="box" pos="11.355 12.321 0.900" size="0.475 0.012 0.015" rgba="0.522 0.468 0.055 1" contype="0" conaffinity="0" group="1"/>
     <camera name="ego" pos="0 0 1.25" fovy="90" mode="fixed"/>
     
   </worldbody>

@@ -33,14 +33,43 @@
     <geom name="wall_h01_0" type="box" pos="5.258 3.288 1.250" size="2.246 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
     <geom name="wall_h02_0" type="box" pos="7.906 3.288 1.250" size="0.502 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
     <geom name="wall_h02_1" type="box" pos="9.941 3.288 1.250" size="0.632 0.050 1.250" rgba="0.880 0.860 0.800 1" group="1"/>
-    <geom name="red lamp" type="cylinder" pos="1.060 0.300 0.850" size="0.200 0.850" rgba="0.850 0.120 0.100 1" group="1"/>
-    <geom name="red bookshelf" type="box" pos="5.407 0.300 0.950" size="0.600 0.200 0.950" rgba="0.850 0.120 0.100 1" group="1"/>
-    <geom name="green fridge" type="box" pos="5.708 2.838 0.900" size="0.400 0.350 0.900" rgba="0.120 0.620 0.200 1" group="1"/>
-    <geom name="green bookshelf" type="box" pos="10.223 1.307 0.950" size="0.200 0.600 0.950" rgba="0.120 0.620 0.200 1" group="1"/>
-    <geom name="blue desk" type="box" pos="0.786 6.187 0.375" size="0.600 0.300 0.375" rgba="0.120 0.250 0.850 1" group="1"/>
-    <geom name="black fridge" type="box" pos="4.907 6.137 0.900" size="0.400 0.350 0.900" rgba="0.060 0.060 0.060 1" group="1"/>
-    <geom name="black bookshelf" type="box" pos="5.375 3.588 0.950" size="0.600 0.200 0.950" rgba="0.060 0.060 0.060 1" group="1"/>
-    <geom name="blue armchair" type="box" pos="9.973 5.919 0.450" size="0.450 0.450 0.450" rgba="0.120 0.250 0.850 1" group="1"/>
+    <geom name="red lamp" type="cylinder" pos="1.060 0.300 0.850" size="0.200 0.850" rgba="0 0 0 0" group="3"/>
+    <geom name="red lamp/0" type="cylinder" pos="1.060 0.300 0.020" size="0.140 0.020" rgba="0.468 0.066 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="red lamp/1" type="cylinder" pos="1.060 0.300 0.850" size="0.025 0.850" rgba="0.920 0.920 0.900 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="red lamp/2" type="cylinder" pos="1.060 0.300 1.550" size="0.200 0.150" rgba="0.850 0.120 0.100 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="red bookshelf" type="box" pos="5.407 0.300 0.950" size="0.600 0.200 0.950" rgba="0 0 0 0" group="3"/>
+    <geom name="red bookshelf/0" type="box" pos="5.407 0.300 0.950" size="0.600 0.200 0.950" rgba="0.850 0.120 0.100 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="red bookshelf/1" type="box" pos="5.407 0.510 0.380" size="0.570 0.012 0.015" rgba="0.468 0.066 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="red bookshelf/2" type="box" pos="5.407 0.510 0.760" size="0.570 0.012 0.015" rgba="0.468 0.066 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="red bookshelf/3" type="box" pos="5.407 0.510 1.140" size="0.570 0.012 0.015" rgba="0.468 0.066 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="red bookshelf/4" type="box" pos="5.407 0.510 1.520" size="0.570 0.012 0.015" rgba="0.468 0.066 0.055 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green fridge" type="box" pos="5.708 2.838 0.900" size="0.400 0.350 0.900" rgba="0 0 0 0" group="3"/>
+    <geom name="green fridge/0" type="box" pos="5.708 2.838 0.900" size="0.400 0.350 0.900" rgba="0.120 0.620 0.200 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green fridge/1" type="box" pos="5.708 2.478 0.900" size="0.380 0.012 0.015" rgba="0.066 0.341 0.110 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green bookshelf" type="box" pos="10.223 1.307 0.950" size="0.200 0.600 0.950" rgba="0 0 0 0" group="3"/>
+    <geom name="green bookshelf/0" type="box" pos="10.223 1.307 0.950" size="0.200 0.600 0.950" rgba="0.120 0.620 0.200 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green bookshelf/1" type="box" pos="10.013 1.307 0.380" size="0.012 0.570 0.015" rgba="0.066 0.341 0.110 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green bookshelf/2" type="box" pos="10.013 1.307 0.760" size="0.012 0.570 0.015" rgba="0.066 0.341 0.110 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green bookshelf/3" type="box" pos="10.013 1.307 1.140" size="0.012 0.570 0.015" rgba="0.066 0.341 0.110 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="green bookshelf/4" type="box" pos="10.013 1.307 1.520" size="0.012 0.570 0.015" rgba="0.066 0.341 0.110 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue desk" type="box" pos="0.786 6.187 0.375" size="0.600 0.300 0.375" rgba="0 0 0 0" group="3"/>
+    <geom name="blue desk/0" type="box" pos="0.786 6.187 0.725" size="0.600 0.300 0.025" rgba="0.120 0.250 0.850 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue desk/1" type="box" pos="0.206 6.187 0.350" size="0.020 0.270 0.350" rgba="0.066 0.138 0.468 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue desk/2" type="box" pos="1.366 6.187 0.350" size="0.020 0.270 0.350" rgba="0.066 0.138 0.468 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black fridge" type="box" pos="4.907 6.137 0.900" size="0.400 0.350 0.900" rgba="0 0 0 0" group="3"/>
+    <geom name="black fridge/0" type="box" pos="4.907 6.137 0.900" size="0.400 0.350 0.900" rgba="0.060 0.060 0.060 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black fridge/1" type="box" pos="4.907 5.777 0.900" size="0.380 0.012 0.015" rgba="0.410 0.410 0.410 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black bookshelf" type="box" pos="5.375 3.588 0.950" size="0.600 0.200 0.950" rgba="0 0 0 0" group="3"/>
+    <geom name="black bookshelf/0" type="box" pos="5.375 3.588 0.950" size="0.600 0.200 0.950" rgba="0.060 0.060 0.060 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black bookshelf/1" type="box" pos="5.375 3.798 0.380" size="0.570 0.012 0.015" rgba="0.410 0.410 0.410 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black bookshelf/2" type="box" pos="5.375 3.798 0.760" size="0.570 0.012 0.015" rgba="0.410 0.410 0.410 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black bookshelf/3" type="box" pos="5.375 3.798 1.140" size="0.570 0.012 0.015" rgba="0.410 0.410 0.410 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="black bookshelf/4" type="box" pos="5.375 3.798 1.520" size="0.570 0.012 0.015" rgba="0.410 0.410 0.410 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue armchair" type="box" pos="9.973 5.919 0.450" size="0.450 0.450 0.450" rgba="0 0 0 0" group="3"/>
+    <geom name="blue armchair/0" type="box" pos="9.923 5.919 0.210" size="0.400 0.450 0.210" rgba="0.120 0.250 0.850 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue armchair/1" type="box" pos="10.323 5.919 0.450" size="0.100 0.450 0.450" rgba="0.120 0.250 0.850 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue armchair/2" type="box" pos="9.923 6.289 0.300" size="0.400 0.080 0.300" rgba="0.096 0.200 0.680 1" contype="0" conaffinity="0" group="1"/>
+    <geom name="blue armchair/3" type="box" pos="9.923 5.549 0.300" size="0.400 0.080 0.300" rgba="0.096 0.200 0.680 1" contype="0" conaffinity="0" group="1"/>
     <camera name="ego" pos="0 0 1.25" fovy="90" mode="fixed"/>
     
   </worldbody>
