@@ -112,12 +112,12 @@ class HabitatEnv:
     """VLNEnv over ``habitat.Env``; ``episode_stats()`` adds habitat's own measures as ``habitat_metrics``."""
 
     def __init__(self, cfg: DictConfig, scenes_dir: Path, episodes: list[VLNEpisode], data_dir: Path):
+        habitat = import_habitat()  # first: without habitat-lab nothing below applies
         if str(cfg.backend.simulator) == "Sim-v0" and not has_habitat_sim():
             raise SpikevlaError(
                 f"backend=habitat: habitat-sim is not installed ({HABITAT_SIM_HINT}); "
                 "backend.simulator=EmbeddedSim-v0 runs habitat-lab on the embedded simulator"
             )
-        habitat = import_habitat()
         hcfg = habitat_config(cfg, data_dir, scenes_dir)
         dataset = _to_habitat_episodes(episodes, scenes_dir) if cfg.benchmark.format == "rxr" else None
         try:

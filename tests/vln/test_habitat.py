@@ -32,8 +32,9 @@ def _cfg(bench: Path, *extra: str):
 
 
 @pytest.mark.skipif(HAS_HABITAT, reason="habitat-lab is installed here")
-def test_without_habitat_lab_the_backend_says_so_in_one_line(tiny_bench: Path) -> None:
-    cfg = _cfg(tiny_bench, "backend.simulator=EmbeddedSim-v0")
+@pytest.mark.parametrize("sim", ["Sim-v0", "EmbeddedSim-v0"])
+def test_without_habitat_lab_the_backend_says_so_in_one_line(tiny_bench: Path, sim: str) -> None:
+    cfg = _cfg(tiny_bench, f"backend.simulator={sim}")
     with pytest.raises(SpikevlaError, match=r"backend=habitat: habitat-lab is not installed") as e:
         make_env(cfg, load_benchmark(cfg.benchmark))
     assert "\n" not in str(e.value)
