@@ -75,6 +75,8 @@ def _finite(x: Any) -> Any:
     """JSON has no inf/nan: store them as strings that float() reads back."""
     if isinstance(x, float) and not math.isfinite(x):
         return str(x)
+    if isinstance(x, dict):  # e.g. habitat_metrics
+        return {k: _finite(v) for k, v in x.items()}
     return x
 
 
