@@ -1,6 +1,6 @@
 # @package _global_
 # Settings that trained data/checkpoints/*_go2_flat.pt on the 2-core CPU box: `spikevla train-policy experiment=policy_shipped`
-# (ANN: `spikevla train-policy policy=ann experiment=policy_shipped train.max_wall_s=3600`).
+# (ANN: `spikevla train-policy policy=ann experiment=policy_shipped train.max_wall_s=3000`).
 env:
   nthread: 1             # one physics thread per run: Spike-A and the ANN trained side by side on 2 shared cores
 policy:
@@ -8,4 +8,4 @@ policy:
                            # here; the critic is not deployed, so actor energy/memory are unaffected
 train:
   iterations: 100000     # upper bound; the wall-clock budget below ends the run (a checkpoint is written)
-  max_wall_s: 6200       # ~103 min for Spike-A within the session
+  max_wall_s: 4900       # ~82 min for Spike-A within the session

@@ -7,9 +7,10 @@ init_at_random_ep_len: true     # spread episode phases so resets do not happen 
 max_wall_s: null                # stop after this many seconds (a checkpoint is written); null = no limit
 threads: 1                      # torch threads: one beat two on 2 cores (notes/spikea_rslrl_go2.md addendum)
 algorithm:                      # rsl_rl PPO defaults unless noted (legged_gym / Isaac Lab Go2 use the same)
-  learning_rate: 1.0e-3
-  schedule: adaptive
-  desired_kl: 0.01
+  learning_rate: 3.0e-4         # mujoco_playground rsl_rl Go1 joystick config: 3e-4, fixed schedule
+  schedule: fixed               # rsl_rl's adaptive (KL 0.01) schedule drove lr to its 1e-5 floor within ~100
+                                # iterations here (3072-sample batches), for Spike-A and the ANN alike
+  desired_kl: 0.01              # only used by schedule=adaptive
   entropy_coef: 0.001            # mujoco_playground rsl_rl Go1 joystick config; 0.01 kept the std at 1.0 here
   num_learning_epochs: 5
   num_mini_batches: 4

@@ -147,6 +147,9 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     def policy(obs):
         return actor(obs)
 
+    env.rng = np.random.default_rng(
+        int(cfg.seed)
+    )  # reset: the standing reference below replays the same draws
     trained = run_episodes(env, policy, episodes, str(cfg.eval.commands), int(cfg.seed), video)
     nan_resets = env.nan_resets
     energy = actor_energy(actor, counter, env, OmegaConf.to_container(cfg.energy, resolve=True))
@@ -156,7 +159,7 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     def still(obs):
         return torch.zeros(obs.batch_size[0], env.num_actions)
 
-    env.rng = np.random.default_rng(int(cfg.seed))  # same command draws as the trained policy's episodes
+    env.rng = np.random.default_rng(int(cfg.seed))  # same resets and first commands as the trained episodes
     standing = run_episodes(env, still, episodes, str(cfg.eval.commands), int(cfg.seed))
     env.close()
 

@@ -134,6 +134,13 @@ def resume(runner: PolicyRunner, path: str) -> int:
         raise SpikevlaError(
             f"train.resume={path}: checkpoint does not match this policy config ({msg})"
         ) from None
+    alg = runner.alg
+    if (
+        alg.schedule == "fixed"
+    ):  # a fixed schedule means the configured lr, not the one saved with the optimizer
+        for group in alg.optimizer.param_groups:
+            group["lr"] = runner.cfg["algorithm"]["learning_rate"]
+        alg.learning_rate = float(runner.cfg["algorithm"]["learning_rate"])
     runner.current_learning_iteration = int(ckpt["iter"]) + 1
     return runner.current_learning_iteration
 

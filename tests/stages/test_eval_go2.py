@@ -88,6 +88,24 @@ def test_spiking_actor_cheaper_than_same_size_ann(tiny_checkpoints, cli_override
     assert energies["spike_a"] > 240 * 4.6e-6
 
 
+def test_zero_action_policy_reproduces_the_standing_reference(
+    tiny_checkpoints, cli_overrides, mlflow_uri, tmp_path
+):
+    ckpt = torch.load(tiny_checkpoints["ann"], weights_only=True)
+    sd = ckpt["actor_state_dict"]
+    last = max(k for k in sd if k.startswith("mlp.") and k.endswith(".weight"))
+    sd[last].zero_()
+    sd[
+        last.replace("weight", "bias")
+    ].zero_()  # the action mean is 0 = hold the home pose, like the reference
+    zero = tmp_path / "zero.pt"
+    torch.save(ckpt, zero)
+    assert run_cli(["eval", "go2", f"checkpoint={zero}", *SHORT, "eval.video=false", *cli_overrides]) == 0
+    m, _ = _metrics(mlflow_uri)
+    assert m["lin_vel_error"] == pytest.approx(m["standing_lin_vel_error"], abs=1e-9)
+    assert m["ang_vel_error"] == pytest.approx(m["standing_ang_vel_error"], abs=1e-9)
+
+
 def test_bad_checkpoints_are_one_line_errors(tiny_checkpoints, cli_overrides, tmp_path, capsys):
     junk = tmp_path / "junk.pt"
     junk.write_text("hello")

@@ -124,3 +124,18 @@ def test_sigterm_takes_the_checkpoint_path(
     assert signal.getsignal(signal.SIGTERM) is not None  # handler restored, not left pointing at the stage
     _, runs = _runs(mlflow_uri)
     assert runs[0].info.status == "KILLED"
+
+
+def test_kernel_sweep_runs_one_job_per_kernel(cli_overrides: list[str], mlflow_uri: str) -> None:
+    """`spikevla train-policy -m policy.kernel=...` (tab:table6 as a sweep), smoke-sized."""
+    assert (
+        run_cli(
+            ["train-policy", "-m", "policy.kernel=laplacian,imq", "experiment=policy_smoke", *cli_overrides]
+        )
+        == 0
+    )
+    client = MlflowClient(mlflow_uri)
+    exp = client.get_experiment_by_name("debug")
+    runs = [r for r in client.search_runs([exp.experiment_id]) if "policy.kernel" in r.data.params]
+    assert sorted(r.data.params["policy.kernel"] for r in runs) == ["imq", "laplacian"]
+    assert all(r.info.status == "FINISHED" and "train/loss/value" in r.data.metrics for r in runs)
