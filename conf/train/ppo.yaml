@@ -5,6 +5,12 @@ num_steps_per_env: 24           # rollout length per iteration (legged_gym / Isa
 save_interval: 50               # checkpoint every 50 iterations (mujoco_playground rsl config)
 init_at_random_ep_len: true     # spread episode phases so resets do not happen in lockstep
 max_wall_s: null                # stop after this many seconds (a checkpoint is written); null = no limit
+teacher: null                   # checkpoint of a trained actor: DAgger warm start of the new actor before PPO (off)
+teacher_rounds: 3               # DAgger rounds (round 0 drives with the teacher, later rounds with the student)
+teacher_steps: 150              # control steps per round (x num_envs labelled observations)
+teacher_updates: 800            # Adam steps on the aggregated data per round
+teacher_lr: 1.0e-3
+teacher_batch: 512
 threads: 1                      # torch threads: one beat two on 2 cores (notes/spikea_rslrl_go2.md addendum)
 algorithm:                      # rsl_rl PPO defaults unless noted (legged_gym / Isaac Lab Go2 use the same)
   learning_rate: 3.0e-4         # mujoco_playground rsl_rl Go1 joystick config: 3e-4, fixed schedule

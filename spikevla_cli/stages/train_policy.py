@@ -155,6 +155,15 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     ckpt_dir.mkdir(parents=True, exist_ok=True)
     runner = make_runner(cfg, env, tracker.run_id, ckpt_dir)
     start = resume(runner, str(cfg.train.resume)) if cfg.train.resume else 0
+    if cfg.train.get("teacher"):
+        from spikevla_cli.envs.distill import distill, load_teacher
+
+        teacher = load_teacher(load_checkpoint(str(cfg.train.teacher)), env, str(cfg.train.teacher))
+        t = cfg.train
+        mse = distill(runner.alg.get_policy(), teacher, env, int(t.teacher_rounds), int(t.teacher_steps),
+                      int(t.teacher_updates), float(t.teacher_lr), int(t.teacher_batch), tracker.log_metrics)  # fmt: skip
+        runner.save(str(ckpt_dir / "distilled.pt"))
+        tracker.log_metrics({"distill/final_mse": mse})
     total = start + int(cfg.train.iterations)
     chunk = max(1, int(cfg.train.save_interval))
     max_wall = float(cfg.train.max_wall_s) if cfg.train.max_wall_s else float("inf")
