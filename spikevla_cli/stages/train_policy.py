@@ -147,9 +147,12 @@ def resume(runner: PolicyRunner, path: str) -> int:
 
 def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     """Train; returns the headline metrics of the last iterations (train/mean_reward, ...)."""
+    t_begin = time.time()
     torch.set_num_threads(int(cfg.train.threads))
-    if int(cfg.train.iterations) < 1:
-        raise SpikevlaError(f"train.iterations={cfg.train.iterations}: must be >= 1")
+    if int(cfg.train.iterations) < (0 if cfg.train.get("teacher") else 1):
+        raise SpikevlaError(
+            f"train.iterations={cfg.train.iterations}: must be >= 1 (>= 0 with train.teacher)"
+        )
     env = Go2VelocityEnv(cfg.env, int(cfg.env.num_envs), seed=int(cfg.seed))
     ckpt_dir = tracker.output_dir / "checkpoints"
     ckpt_dir.mkdir(parents=True, exist_ok=True)
@@ -198,7 +201,7 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
         if main_thread:
             signal.signal(signal.SIGTERM, previous)
         env.close()
-    wall = time.time() - t0
+    wall = time.time() - t_begin  # env build + optional distillation + PPO
     last = ckpt_dir / "last.pt"
     runner.current_learning_iteration -= 1
     runner.save(str(last))

@@ -14,14 +14,35 @@ series (wall-clock x-axis) are dropped: MLflow already stores a timestamp with e
 from __future__ import annotations
 
 import json
+import logging
 import pathlib
 import shutil
+import time
+from collections.abc import Callable
 from dataclasses import asdict, is_dataclass
 
 from mlflow.tracking import MlflowClient
 from rsl_rl.utils import LogWriter
 
 from spikevla_cli.tracking import TrackedRun
+
+log = logging.getLogger(__name__)
+
+
+def _retry(what: str, fn: Callable[[], None], tries: int = 3, wait_s: float = 1.0) -> None:
+    """Run ``fn``; on a tracking error retry, then warn and give up: logging never ends a training run
+    (a shared sqlite store answers "database is locked" while another process writes)."""
+    for attempt in range(tries):
+        try:
+            fn()
+            return
+        except Exception as exc:  # MlflowException, sqlite OperationalError, HTTP errors, ...
+            if attempt == tries - 1:
+                log.warning(
+                    "MLflow %s failed %d times, dropped (%s: %s)", what, tries, type(exc).__name__, exc
+                )
+            else:
+                time.sleep(wait_s * (attempt + 1))
 
 
 def mlflow_tag(tag: str, prefix: str = "train/") -> str | None:
@@ -59,7 +80,8 @@ class MlflowLogWriter(LogWriter):
     def flush(self) -> None:
         """Send the buffered scalars of the current step."""
         if self._buffer:
-            self.run.log_metrics(self._buffer, step=self._step)
+            buf, step = dict(self._buffer), self._step
+            _retry("log_metrics", lambda: self.run.log_metrics(buf, step=step))
         self._buffer = {}
 
     def store_config(self, env_cfg: dict | object, train_cfg: dict) -> None:
@@ -73,14 +95,14 @@ class MlflowLogWriter(LogWriter):
         last = self.log_dir / "last.pt"
         if pathlib.Path(model_path).resolve() != last.resolve():
             shutil.copyfile(model_path, last)
-        self.run.log_artifact(last, "checkpoints")
-        self.run.set_tags({"spikevla.last_checkpoint_iteration": it})
+        _retry("log_artifact", lambda: self.run.log_artifact(last, "checkpoints"))
+        _retry("set_tags", lambda: self.run.set_tags({"spikevla.last_checkpoint_iteration": it}))
 
     def save_file(self, path: str) -> None:
-        self.run.log_artifact(path, "rsl_rl")
+        _retry("log_artifact", lambda: self.run.log_artifact(path, "rsl_rl"))
 
     def save_video(self, video: pathlib.Path, it: int) -> None:
-        self.run.log_artifact(video, "videos")
+        _retry("log_artifact", lambda: self.run.log_artifact(video, "videos"))
 
     def stop(self) -> None:
         self.flush()

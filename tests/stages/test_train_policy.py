@@ -139,3 +139,21 @@ def test_kernel_sweep_runs_one_job_per_kernel(cli_overrides: list[str], mlflow_u
     runs = [r for r in client.search_runs([exp.experiment_id]) if "policy.kernel" in r.data.params]
     assert sorted(r.data.params["policy.kernel"] for r in runs) == ["imq", "laplacian"]
     assert all(r.info.status == "FINISHED" and "train/loss/value" in r.data.metrics for r in runs)
+
+
+def test_tracking_errors_never_end_training(tmp_path: Path, monkeypatch) -> None:
+    from spikevla_cli.tracking import rslrl
+
+    writer = rslrl.MlflowLogWriter(str(tmp_path), run_id="0", tracking_uri=f"sqlite:///{tmp_path / 'm.db'}")
+    calls = []
+
+    def locked(*args, **kwargs):
+        calls.append(1)
+        raise RuntimeError("database is locked")
+
+    monkeypatch.setattr(writer.run, "log_metrics", locked)
+    monkeypatch.setattr(rslrl.time, "sleep", lambda s: None)
+    writer.add_scalar("Loss/value", 1.0, 0)
+    writer.add_scalar("Loss/value", 2.0, 1)  # step change flushes step 0: fails 3 times, is dropped
+    writer.stop()
+    assert len(calls) == 6
