@@ -22,8 +22,12 @@ setup: system-deps
 system-deps:
 	bash scripts/install_system_deps.sh
 
+# The main job on the embedded default: Spike-V conversion, VLN eval of the oracle on the embedded houses,
+# and velocity tracking of the shipped Spike-A checkpoint (all logged to ./mlruns.db).
 demo:
 	$(BIN)/spikevla convert
+	$(BIN)/spikevla eval embedded agent=oracle
+	$(BIN)/spikevla eval go2 checkpoint=data/checkpoints/spike_a_go2_flat.pt
 
 test:
 	$(BIN)/pytest -m "not slow" -q
