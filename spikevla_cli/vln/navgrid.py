@@ -140,7 +140,7 @@ class NavGrid:
         d = dist[jj, ii] + np.linalg.norm(self.centers[jj, ii] - a, axis=-1)
         d[~self.free[jj, ii]] = np.inf
         best = float(d.min()) if len(d) else math.inf
-        if math.isinf(best):  # off the grid (e.g. a walking robot inside a planning margin): nearest free cell
+        if math.isinf(best):  # off the grid (a walking robot inside a planning margin): nearest free cell
             j, i = self.cell_of(a)
             best = float(dist[j, i] + np.linalg.norm(self.centers[j, i] - a)) if j >= 0 else math.inf
         return best
