@@ -10,7 +10,9 @@ MENAGERIE_ROOT ?= $(abspath ../shared/menagerie)
 MUJOCO_GL ?= osmesa
 export MENAGERIE_ROOT MUJOCO_GL
 
-.PHONY: setup system-deps demo test test-slow test-all lint format clean
+HABITAT_VENV ?= .venv-habitat
+
+.PHONY: setup system-deps demo test test-slow test-all test-habitat lint format clean
 
 setup: system-deps
 	$(PYTHON) -m venv $(VENV)
@@ -37,6 +39,15 @@ test-slow:
 
 test-all:
 	$(BIN)/pytest -q
+
+# habitat-lab pins numpy==1.26.4 and gym<0.23.1, so its adapter tests run in their own venv (no habitat-sim:
+# habitat-lab's VLN task runs on the embedded simulator through the import shim, see docs/vln.md).
+test-habitat:
+	$(PYTHON) -m venv $(HABITAT_VENV)
+	$(HABITAT_VENV)/bin/pip install --quiet --upgrade pip
+	$(HABITAT_VENV)/bin/pip install --quiet "habitat-lab==0.3.320260507" mujoco scipy fastdtw tqdm pytest matplotlib imageio
+	$(HABITAT_VENV)/bin/pip install --quiet --no-deps -e .
+	$(HABITAT_VENV)/bin/python -m pytest -q -p no:cacheprovider tests/vln/test_habitat.py
 
 lint:
 	$(BIN)/ruff check .
