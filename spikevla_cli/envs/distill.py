@@ -14,26 +14,16 @@ from collections.abc import Callable
 
 import numpy as np
 import torch
-from rsl_rl.utils import resolve_class
 
 from spikevla_cli.envs.go2_velocity import Go2VelocityEnv
-from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.models.policy_io import build_actor
 
 log = logging.getLogger(__name__)
 
 
 def load_teacher(ckpt: dict, env: Go2VelocityEnv, path: str) -> torch.nn.Module:
     """Build the checkpoint's actor for ``env`` (obs layout must match) and load its weights."""
-    meta = ckpt["infos"]["spikevla"]
-    cls, kwargs = resolve_class(dict(meta["actor"]))
-    try:
-        teacher = cls(env.get_observations(), meta["obs_groups"], "actor", env.num_actions, **kwargs)
-        teacher.load_state_dict(ckpt["actor_state_dict"], strict=True)
-    except (RuntimeError, KeyError, TypeError, ValueError) as exc:
-        raise SpikevlaError(
-            f"train.teacher={path}: not usable for this env ({str(exc).splitlines()[0][:120]})"
-        ) from None
-    return teacher.eval()
+    return build_actor(ckpt, env, f"train.teacher={path}")
 
 
 def distill(

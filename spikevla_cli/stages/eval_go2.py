@@ -17,12 +17,12 @@ from pathlib import Path
 import numpy as np
 import torch
 from omegaconf import DictConfig, OmegaConf
-from rsl_rl.utils import resolve_class
 
 from spikevla_cli.energy import ann_energy, dense_macs, memory_mb, snn_energy
 from spikevla_cli.envs.evaluation import EpisodeStats, SpikeCounter, run_episodes
 from spikevla_cli.envs.go2_velocity import Go2VelocityEnv
 from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.models import policy_io
 from spikevla_cli.stages.train_policy import load_checkpoint
 from spikevla_cli.tracking import TrackedRun
 
@@ -30,18 +30,8 @@ log = logging.getLogger(__name__)
 
 
 def build_actor(ckpt: dict, env: Go2VelocityEnv, path: str) -> torch.nn.Module:
-    """Instantiate the checkpoint's actor class for ``env`` and load its weights (strict)."""
-    meta = ckpt["infos"]["spikevla"]
-    cls, kwargs = resolve_class(dict(meta["actor"]))
-    try:
-        actor = cls(env.get_observations(), meta["obs_groups"], "actor", env.num_actions, **kwargs)
-        actor.load_state_dict(ckpt["actor_state_dict"], strict=True)
-    except (RuntimeError, KeyError, TypeError, ValueError) as exc:
-        msg = str(exc).splitlines()[0][:160]
-        raise SpikevlaError(
-            f"checkpoint={path}: weights do not match the recorded architecture ({msg})"
-        ) from None
-    return actor.eval()
+    """The checkpoint's actor for ``env`` (one-line error naming ``checkpoint=<path>`` on a mismatch)."""
+    return policy_io.build_actor(ckpt, env, f"checkpoint={path}")
 
 
 def actor_energy(actor: torch.nn.Module, counter: SpikeCounter | None, env: Go2VelocityEnv, preset) -> dict:
