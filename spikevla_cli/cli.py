@@ -106,10 +106,13 @@ def main(argv: Sequence[str] | None = None) -> None:
     if not argv or argv[0] in ("-h", "--help", "help"):
         print(_usage())
         raise SystemExit(0 if argv else 2)
-    stage, rest = resolve(argv)
-    from spikevla_cli.stages import hydra_entry  # imported here: hydra/torch load only for real stages
+    from spikevla_cli import signals  # stdlib only: SIGINT/SIGTERM are clean from the first import on
 
-    hydra_entry(stage, [*stage.overrides, *rest])
+    with signals.installed("spikevla " + " ".join(argv[: 2 if argv[0] == "eval" else 1])):
+        stage, rest = resolve(argv)
+        from spikevla_cli.stages import hydra_entry  # imported here: hydra/torch load only for real stages
+
+        hydra_entry(stage, rest)  # the stage's own overrides (benchmark=...) go after Hydra's flags
 
 
 if __name__ == "__main__":

@@ -2,7 +2,8 @@
 
 The JSON holds the conversion config and the ANN architecture (HF class path + its config dict), so
 :func:`load` rebuilds the module tree without downloading anything, re-applies :func:`prepare` and loads the
-tensors. Writes are atomic: files go to a temporary sibling directory that replaces the target only when
+tensors. Files are data, never code: the architecture class the JSON names must be one of
+:data:`ARCHITECTURES` (an allow-list; anything else is a one-line error and nothing is imported). Writes are atomic: files go to a temporary sibling directory that replaces the target only when
 complete, so an interrupted save never leaves a half-written model.
 """
 
@@ -25,6 +26,13 @@ from spikevla_cli.snn.model import SpikingModel
 
 FORMAT_VERSION = 1
 WEIGHTS, META = "model.safetensors", "spikevla_snn.json"
+#: "module:Class" a saved model may name as its architecture -> the transformers class it denotes. Add a vision
+#: or language tower here to make it loadable from a file.
+ARCHITECTURES: dict[str, str] = {
+    f"transformers.models.{mod}.modeling_{mod}:{cls}": f"transformers:{cls}"
+    for mod, cls in [("siglip", "SiglipVisionModel"), ("siglip2", "Siglip2VisionModel"), ("vit", "ViTModel"),
+                     ("bert", "BertModel"), ("clip", "CLIPVisionModel")]
+}  # fmt: skip
 
 
 def _architecture(model: nn.Module) -> dict | None:
@@ -81,12 +89,21 @@ def save(snn: SpikingModel, path: str | os.PathLike, ann: nn.Module | None = Non
     return path
 
 
-def _build_architecture(arch: dict) -> nn.Module:
-    mod_name, cls_name = arch["class"].split(":")
+def _build_architecture(arch: dict, where: str) -> nn.Module:
+    name = arch.get("class") if isinstance(arch, dict) else None
+    target = ARCHITECTURES.get(name) if isinstance(name, str) else None
+    if target is None:
+        raise SpikevlaError(f"{where}: architecture class {name!r} is not an allowed model class ({META})")
+    mod_name, _, cls_name = target.partition(":")
     cls = getattr(importlib.import_module(mod_name), cls_name)
-    config = cls.config_class.from_dict(arch["config"])
-    config._attn_implementation = "eager"
-    return cls(config)
+    try:
+        config = cls.config_class.from_dict(dict(arch.get("config") or {}))
+        config._attn_implementation = "eager"
+        return cls(config)
+    except Exception as exc:  # a corrupt config dict: wrong types, impossible sizes
+        raise SpikevlaError(
+            f"{where}: architecture config does not build {cls_name} ({type(exc).__name__})"
+        ) from None
 
 
 def load(
@@ -103,14 +120,23 @@ def load(
     path = Path(path)
     if not (path / WEIGHTS).is_file() or not (path / META).is_file():
         raise SpikevlaError(f"snn.path={path}: not a saved spiking model ({WEIGHTS} + {META} expected)")
-    meta = json.loads((path / META).read_text())
-    if meta.get("format") != FORMAT_VERSION:
-        raise SpikevlaError(f"snn.path={path}: unsupported format {meta.get('format')}")
-    cfg = ConversionConfig(**meta["conversion"])
+    try:
+        meta = json.loads((path / META).read_text())
+    except (ValueError, UnicodeDecodeError) as exc:
+        raise SpikevlaError(f"snn.path={path}: {META} is not valid JSON ({type(exc).__name__})") from None
+    if not isinstance(meta, dict) or meta.get("format") != FORMAT_VERSION:
+        fmt = meta.get("format") if isinstance(meta, dict) else None
+        raise SpikevlaError(f"snn.path={path}: unsupported format {fmt}")
+    try:
+        cfg = ConversionConfig(**meta["conversion"]).validate()
+    except (KeyError, TypeError, ValueError) as exc:
+        raise SpikevlaError(
+            f"snn.path={path}: bad conversion settings in {META} ({type(exc).__name__})"
+        ) from None
     if model is None:
         if not meta.get("architecture"):
             raise SpikevlaError(f"snn.path={path}: no architecture stored; pass the ANN skeleton as `model`")
-        model = _build_architecture(meta["architecture"])
+        model = _build_architecture(meta["architecture"], f"snn.path={path}")
     snn = SpikingModel(prepare(model, cfg), cfg)
     tensors = load_file(str(path / WEIGHTS))
     for name, target in meta.get("aliases", {}).items():

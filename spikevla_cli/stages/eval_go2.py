@@ -34,6 +34,24 @@ def build_actor(ckpt: dict, env: Go2VelocityEnv, path: str) -> torch.nn.Module:
     return policy_io.build_actor(ckpt, env, f"checkpoint={path}")
 
 
+def override_env(env_cfg: dict, overrides: dict, prefix: str = "eval.env_overrides") -> dict:
+    """``env_cfg`` with ``overrides`` merged in (nested mappings key by key); an unknown key is an error."""
+    from spikevla_cli.schema import check
+    from spikevla_cli.schema.policy import Env
+
+    out = dict(env_cfg)
+    for key, value in overrides.items():
+        if key not in env_cfg:
+            known = ", ".join(sorted(map(str, env_cfg)))
+            raise SpikevlaError(f"{prefix}.{key}={value}: not a key of the checkpoint's env config ({known})")
+        if isinstance(value, dict) and isinstance(env_cfg[key], dict):
+            value = override_env(env_cfg[key], value, f"{prefix}.{key}")
+        out[key] = value
+    if prefix == "eval.env_overrides":
+        check(Env, out, "env")
+    return out
+
+
 def actor_energy(actor: torch.nn.Module, counter: SpikeCounter | None, env: Go2VelocityEnv, preset) -> dict:
     """Energy/ACE per inference (one control step) and memory of the actor network (not the critic)."""
     x = actor.get_latent(env.get_observations()[:1])
@@ -119,10 +137,10 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     if str(cfg.eval.commands) not in ("uniform", "navila"):
         raise SpikevlaError(f"eval.commands={cfg.eval.commands}: expected uniform or navila")
     ckpt = load_checkpoint(str(cfg.checkpoint))
-    meta = ckpt["infos"]["spikevla"]
+    meta = policy_io.check_checkpoint(ckpt, f"checkpoint={cfg.checkpoint}")
     env_cfg = dict(meta["env"])
     if cfg.eval.env_overrides:
-        env_cfg.update(OmegaConf.to_container(cfg.eval.env_overrides, resolve=True))
+        env_cfg = override_env(env_cfg, OmegaConf.to_container(cfg.eval.env_overrides, resolve=True))
     num_envs = min(episodes, int(cfg.eval.num_envs))
     env = Go2VelocityEnv(env_cfg, num_envs, seed=int(cfg.seed))
     actor = build_actor(ckpt, env, str(cfg.checkpoint))

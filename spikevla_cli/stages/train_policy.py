@@ -24,10 +24,11 @@ from rsl_rl.runners import OnPolicyRunner
 
 from spikevla_cli.envs.go2_velocity import Go2VelocityEnv
 from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.models import policy_io
 from spikevla_cli.tracking import TrackedRun
 
 log = logging.getLogger(__name__)
-CHECKPOINT_FORMAT = "spikevla-policy/1"
+CHECKPOINT_FORMAT = policy_io.CHECKPOINT_FORMAT
 _SNN_KEYS = ("timesteps", "pop_dim", "kernel", "decoder_pop_dim", "neuron", "mean_range", "sigma_init")
 
 
@@ -85,27 +86,9 @@ class PolicyRunner(OnPolicyRunner):
         super().save(path, infos={"spikevla": self.meta, **(infos or {})})
 
 
-def load_checkpoint(path: str | Path) -> dict:
-    """``torch.load(weights_only=True)`` a policy checkpoint; bad files raise a one-line SpikevlaError."""
-    p = Path(str(path))
-    if not p.is_file():
-        raise SpikevlaError(f"checkpoint={path}: file not found")
-    try:
-        ckpt = torch.load(p, map_location="cpu", weights_only=True)
-    except Exception as exc:
-        raise SpikevlaError(
-            f"checkpoint={path}: not a loadable torch checkpoint ({type(exc).__name__})"
-        ) from None
-    meta = (ckpt.get("infos") or {}).get("spikevla") if isinstance(ckpt, dict) else None
-    if (
-        not isinstance(meta, dict)
-        or meta.get("format") != CHECKPOINT_FORMAT
-        or "actor_state_dict" not in ckpt
-    ):
-        raise SpikevlaError(
-            f"checkpoint={path}: not a spikevla policy checkpoint (no infos.spikevla metadata)"
-        )
-    return ckpt
+def load_checkpoint(path: str | Path, key: str = "checkpoint") -> dict:
+    """Load and check a policy checkpoint (:func:`spikevla_cli.models.policy_io.load_checkpoint`); errors name ``key``."""
+    return policy_io.load_checkpoint(path, key)
 
 
 def make_runner(
@@ -126,7 +109,7 @@ def make_runner(
 
 def resume(runner: PolicyRunner, path: str) -> int:
     """Load weights, optimizer and iteration from ``path``; returns the next iteration index."""
-    ckpt = load_checkpoint(path)
+    ckpt = load_checkpoint(path, "train.resume")
     try:
         runner.alg.load(ckpt, None, strict=True)
     except (RuntimeError, KeyError, ValueError) as exc:
@@ -161,7 +144,9 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     if cfg.train.get("teacher"):
         from spikevla_cli.envs.distill import distill, load_teacher
 
-        teacher = load_teacher(load_checkpoint(str(cfg.train.teacher)), env, str(cfg.train.teacher))
+        teacher = load_teacher(
+            load_checkpoint(str(cfg.train.teacher), "train.teacher"), env, str(cfg.train.teacher)
+        )
         t = cfg.train
         mse = distill(runner.alg.get_policy(), teacher, env, int(t.teacher_rounds), int(t.teacher_steps),
                       int(t.teacher_updates), float(t.teacher_lr), int(t.teacher_batch), tracker.log_metrics)  # fmt: skip

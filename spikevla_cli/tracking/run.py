@@ -19,6 +19,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.tracking.params import METRICS_PER_BATCH, PARAMS_PER_BATCH, chunks, flatten, git_state
+from spikevla_cli.tracking.store import store_lock
 from spikevla_cli.tracking.sweep import parent_run_id
 
 
@@ -122,8 +123,15 @@ def connect(cfg: DictConfig) -> tuple[MlflowClient, str]:
     check_reachable(uri, float(cfg.tracking.get("connect_timeout_s", 5)))
     os.environ.setdefault("MLFLOW_HTTP_REQUEST_MAX_RETRIES", str(cfg.tracking.get("http_retries", 2)))
     mlflow.set_tracking_uri(uri)
-    client = MlflowClient(uri)
-    exp_id = _experiment_id(client, uri, str(cfg.tracking.experiment), cfg.tracking.get("artifact_location"))
+    with store_lock(uri):  # a new sqlite store's schema is created by exactly one process
+        client = MlflowClient(uri)
+        try:
+            exp_id = _experiment_id(
+                client, uri, str(cfg.tracking.experiment), cfg.tracking.get("artifact_location")
+            )
+        except mlflow.exceptions.MlflowException as err:
+            msg = str(err).splitlines()[0][:200]
+            raise SpikevlaError(f"tracking.uri={uri}: the MLflow store cannot be used ({msg})") from None
     return client, exp_id
 
 

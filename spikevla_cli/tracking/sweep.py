@@ -18,6 +18,9 @@ from hydra.types import RunMode
 from omegaconf import DictConfig
 
 PARENT_FILE = ".mlflow_parent_run_id"
+FAILED_FILE = (
+    ".spikevla_failed"  # in a job's output dir: the job failed (maybe before its MLflow run existed)
+)
 PARENT_ENV = "SPIKEVLA_MLFLOW_PARENT_RUN_ID"
 
 _open: list[MlflowSweepCallback] = []  # parents of this process not yet ended
@@ -45,6 +48,27 @@ def parent_run_id() -> str | None:
         if marker.is_file():
             return marker.read_text().strip() or None
     return os.environ.get(PARENT_ENV) or None
+
+
+def mark_failed(message: str) -> None:
+    """Record in the job's output dir that this sweep job failed (read by the parent at the sweep's end)."""
+    if not in_multirun():
+        return
+    out = Path(HydraConfig.get().runtime.output_dir)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        (out / FAILED_FILE).write_text(f"{parent_run_id() or ''}\n{message}\n")
+    except OSError:  # the dir itself is the problem; the job's exit status still says it failed
+        pass
+
+
+def failed_jobs(sweep_dir: Path, run_id: str | None) -> set[str]:
+    """Output dirs of this sweep's jobs that left a failure marker."""
+    out = set()
+    for marker in sweep_dir.rglob(FAILED_FILE):
+        if marker.read_text().splitlines()[:1] == [run_id or ""]:
+            out.add(str(marker.parent.resolve()))
+    return out
 
 
 class MlflowSweepCallback(Callback):
@@ -83,9 +107,15 @@ class MlflowSweepCallback(Callback):
             [self._client.get_run(self._run_id).info.experiment_id],
             filter_string=f"tags.mlflow.parentRunId = '{self._run_id}'",
         )
-        failed = sum(r.info.status != "FINISHED" for r in children)
+        # A job can fail before its run exists (bad config): its marker file counts it (every job failed -> n of n).
+        dirs = {
+            str(Path(r.data.tags.get("spikevla.output_dir", r.info.run_id)).resolve()): r for r in children
+        }
+        bad = {d for d, r in dirs.items() if r.info.status != "FINISHED"}
+        bad |= failed_jobs(Path(str(config.hydra.sweep.dir)), self._run_id)
+        failed = len(bad)
         last_sweep.clear()
-        last_sweep.update(jobs=len(children), failed=failed)
+        last_sweep.update(jobs=len(set(dirs) | bad), failed=failed)
         self._finish("FAILED" if failed else "FINISHED")
 
     def _finish(self, status: str) -> None:

@@ -1,0 +1,89 @@
+"""Schema of ``spikevla convert`` (conf/convert.yaml and its groups model, data, snn, calibration)."""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from pydantic import Field, field_validator, model_validator
+
+from spikevla_cli.schema.common import StageConfig
+from spikevla_cli.schema.fields import Bool, Fraction, Name, PosFloat, PosInt, Prob, Section, Text
+from spikevla_cli.schema.registry import register
+
+
+class TowerConfig(Section):
+    """``model.config``: the transformers config a tiny tower is built from (sizes must be positive)."""
+
+    hidden_size: PosInt = None
+    intermediate_size: PosInt = None
+    num_hidden_layers: PosInt = None
+    num_attention_heads: PosInt = None
+    image_size: PosInt = None
+    patch_size: PosInt = None
+    num_channels: PosInt = None
+    layer_norm_eps: PosFloat = None
+    attention_dropout: Annotated[Prob, Field(lt=1)] = None
+    hidden_act: Name = None
+    vision_use_head: Bool = None
+
+    @model_validator(mode="after")
+    def _divisible(self) -> TowerConfig:
+        if self.hidden_size and self.num_attention_heads and self.hidden_size % self.num_attention_heads:
+            raise ValueError(
+                f"hidden_size {self.hidden_size} is not divisible by num_attention_heads {self.num_attention_heads}"
+            )
+        if self.image_size and self.patch_size and self.patch_size > self.image_size:
+            raise ValueError(f"patch_size {self.patch_size} is larger than image_size {self.image_size}")
+        return self
+
+
+class Model(Section):
+    name: Name = None
+    name_or_path: Name | None = None
+    family: Literal["siglip", "siglip2", "vit"] = None
+    dtype: Literal["fp32", "float32", "bf16", "fp16"] = None
+    config: TowerConfig | None = None
+
+
+class Data(Section):
+    name: Literal["embedded", "imagenet"] = None
+    root: Name | None = None
+    num_eval_images: PosInt = None
+    batch_size: PosInt = None
+    crop_scale: Fraction = None
+    calibration_photos: Annotated[list[Name], Field(min_length=1)] = None
+    eval_photos: Annotated[list[Name], Field(min_length=1)] = None
+
+
+class Snn(Section):
+    timesteps: PosInt | Annotated[list[PosInt], Field(min_length=1)] = None
+    percentile: Annotated[PosFloat, Field(le=100)] = None
+    threshold_scale: PosFloat = None
+    num_levels: PosInt = None
+    product_mode: Name = None  # values checked by snn.converter.ConversionConfig.validate (Spike-V owns them)
+    quantizer: Name = None
+    allow_unconverted: list[Text] = None
+
+    @field_validator("timesteps", mode="before")
+    @classmethod
+    def _no_empty(cls, v: Any) -> Any:
+        if isinstance(v, list) and not v:
+            raise ValueError("expected at least one T")
+        return v
+
+
+class Calibration(Section):
+    num_images: PosInt = None
+    batch_size: PosInt = None
+    granularity: Literal["per_channel", "per_tensor"] = None
+    max_samples: PosInt = None
+
+
+@register("convert")
+class ConvertConfig(StageConfig):
+    model: Model = None
+    data: Data = None
+    snn: Snn = None
+    calibration: Calibration = None
+    save_model: Bool = None
+    progress: Bool = None

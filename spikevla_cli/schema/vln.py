@@ -1,0 +1,138 @@
+"""Schema of ``spikevla eval embedded|r2r|rxr`` (conf/eval_vln.yaml: benchmark, backend, agent, metrics, eval).
+
+Config values only: the dataset files themselves (episode records, scene paths) are checked by the VLN loader.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Literal
+
+from pydantic import AfterValidator, Field, model_validator
+
+from spikevla_cli.schema.common import StageConfig
+from spikevla_cli.schema.fields import (
+    Bool,
+    Float,
+    Int,
+    Name,
+    NonNegFloat,
+    NonNegInt,
+    PosFloat,
+    PosInt,
+    Prob,
+    Section,
+    Text,
+)
+from spikevla_cli.schema.registry import register
+
+
+class Rgb(Section):
+    width: PosInt = None
+    height: PosInt = None
+    hfov: Annotated[PosFloat, Field(lt=180)] = None
+    position_y: Float = None
+
+
+class Task(Section):
+    forward_step: PosFloat = None
+    turn_angle: Annotated[PosFloat, Field(le=180)] = None
+    max_steps: PosInt = None
+    allow_sliding: Bool = None
+    agent_radius: PosFloat = None
+    rgb: Rgb = None
+
+
+class Generate(Section):
+    seed: Int = None
+    train_houses: PosInt = None
+    unseen_houses: PosInt = None
+    train_per_house: PosInt = None
+    val_seen_per_house: PosInt = None
+    val_unseen_per_house: PosInt = None
+    min_geodesic: PosFloat = None
+    max_geodesic: PosFloat = None
+    max_steps: PosInt = None
+
+    @model_validator(mode="after")
+    def _ordered(self) -> Generate:
+        if self.min_geodesic and self.max_geodesic and self.min_geodesic > self.max_geodesic:
+            raise ValueError(f"min_geodesic {self.min_geodesic} > max_geodesic {self.max_geodesic}")
+        return self
+
+
+class Benchmark(Section):
+    name: Name = None
+    format: Literal["r2r", "rxr"] = None
+    data_dir: Name = None
+    scenes_dir: Name | None = None
+    split: Name = None
+    roles: list[Name] = None
+    languages: list[Name] = None
+    task: Task = None
+    generate: Generate = None
+
+
+class Legged(Section):
+    controller: Literal["auto", "spike_a", "scripted"] = None
+    checkpoint: Name | None = None
+    forward_speed: PosFloat = None
+    turn_rate: PosFloat = None
+    settle_steps: NonNegInt = None
+    camera_pos: Annotated[list[Float], Field(min_length=3, max_length=3)] = None
+    stop_radius: PosFloat = None
+    plan_margin: NonNegFloat = None
+    fall_height: NonNegFloat = None
+    fall_tilt: PosFloat = None
+    stuck_actions: PosInt = None
+    stuck_radius: NonNegFloat = None
+    torch_threads: PosInt = None
+
+
+class Backend(Section):
+    name: Literal["embedded", "habitat"] = None
+    mode: Literal["discrete", "legged"] = None
+    render: Bool = None
+    grid_resolution: PosFloat = None
+    shortest_path_sensor: Bool = None
+    legged: Legged = None
+    config: Name = None
+    simulator: Name = None
+    overrides: list[Text] = None
+
+
+def _distribution(v: list[float]) -> list[float]:
+    if not math.isclose(sum(v), 1.0, abs_tol=1e-6):
+        raise ValueError(f"probabilities must sum to 1 (sum {sum(v):.6g})")
+    return v
+
+
+class Agent(Section):
+    name: Name = None
+    target: Name = Field(None, alias="_target_")
+    probs: Annotated[list[Prob], Field(min_length=4, max_length=4), AfterValidator(_distribution)] = None
+    forward_steps: PosInt = None
+    seed: Int = None
+
+
+class Metrics(Section):
+    dtw: Literal["exact", "fastdtw"] = None
+    success_distance: PosFloat = None
+    dtw_threshold: PosFloat = None
+
+
+class Eval(Section):
+    episodes: PosInt | None = None
+    resume: Bool = None
+    video_episodes: NonNegInt = None
+    plot_episodes: NonNegInt = None
+    progress: Bool = None
+
+
+@register("eval_vln")
+class EvalVlnConfig(StageConfig):
+    benchmark: Benchmark = None
+    backend: Backend = None
+    agent: Agent = None
+    metrics: Metrics = None
+    eval: Eval = None
