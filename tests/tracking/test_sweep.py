@@ -36,10 +36,11 @@ def test_multirun_has_one_parent_and_a_child_per_job(
 def test_failing_sweep_job_does_not_poison_the_sweep(
     cli_overrides: list[str], mlflow_uri: str, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    # Job 0 has a bad percentile: one-line error, its run FAILED; job 1 still runs; the parent ends FAILED, exit 2.
+    # Job 0 has a bad percentile: one-line error before any run or compute; job 1 still runs; the parent ends
+    # FAILED, exit 2.
     code = run_cli(["convert", "-m", *SMOKE, "snn.percentile=120,99.0", *cli_overrides])
     assert code == 2
     assert "snn.percentile=120" in capsys.readouterr().err
     runs = _runs(mlflow_uri)
     status = {r.data.params.get("snn.percentile", "parent"): r.info.status for r in runs}
-    assert status == {"120": "FAILED", "99.0": "FINISHED", "parent": "FAILED"}
+    assert status == {"99.0": "FINISHED", "parent": "FAILED"}
