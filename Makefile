@@ -6,9 +6,17 @@ BIN := $(VENV)/bin
 # TORCH_SPEC (e.g. TORCH_SPEC="torch==2.13.0") and PIP_TORCH_FLAGS (e.g. an --index-url of its choice).
 TORCH_SPEC ?= torch==2.13.0
 PIP_TORCH_FLAGS ?=
-MENAGERIE_ROOT ?= $(abspath ../shared/menagerie)
+# The Go2 model: MENAGERIE_ROOT when you set it; else a local offline mujoco_menagerie copy at MENAGERIE_LOCAL
+# when that folder exists (CI keeps one there); else unset, and mujoco_menagerie downloads the model on first use.
+MENAGERIE_LOCAL ?= ../shared/menagerie
+ifneq ($(wildcard $(MENAGERIE_LOCAL)/unitree_go2),)
+MENAGERIE_ROOT ?= $(abspath $(MENAGERIE_LOCAL))
+endif
+ifdef MENAGERIE_ROOT
+export MENAGERIE_ROOT
+endif
 MUJOCO_GL ?= osmesa
-export MENAGERIE_ROOT MUJOCO_GL
+export MUJOCO_GL MENAGERIE_LOCAL
 
 HABITAT_VENV ?= .venv-habitat
 

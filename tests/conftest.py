@@ -10,14 +10,48 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 
-# Before any test module imports mujoco / mujoco_menagerie: the offline Go2 model (../shared/menagerie,
-# beside the clone, as in CI) and a headless GL backend. Values already set by the caller win.
-_menagerie = REPO.parent / "shared" / "menagerie"
-if _menagerie.is_dir():
+# Before any test module imports mujoco / mujoco_menagerie: a headless GL backend, and the Go2 model from a
+# local mujoco_menagerie copy when one sits where the Makefile looks (MENAGERIE_LOCAL, as on CI); values already
+# set by the caller win. Without any, the Go2 tests skip (they never download: see go2_model_missing).
+_menagerie = Path(os.environ.get("MENAGERIE_LOCAL", REPO.parent / "shared" / "menagerie"))
+if (_menagerie / "unitree_go2").is_dir():
     os.environ.setdefault("MENAGERIE_ROOT", str(_menagerie))
 os.environ.setdefault("MUJOCO_GL", "osmesa")
 os.environ.setdefault("PYOPENGL_PLATFORM", os.environ["MUJOCO_GL"])
 os.environ.pop("MLFLOW_TRACKING_URI", None)  # tests never log into a user's store
+
+
+# Test modules that build the MuJoCo Go2 (they skip, with the reason, when the model is not on this machine).
+GO2_TESTS = {"test_go2_env.py", "test_distill.py", "test_train_policy.py", "test_eval_go2.py", "test_legged.py",
+             "test_faults.py"}  # fmt: skip
+
+
+def go2_model_missing() -> str | None:
+    """Why the Go2 model cannot be loaded offline here, or None when it can (no network is ever tried)."""
+    root = os.environ.get("MENAGERIE_ROOT")
+    if root:
+        ok = (Path(root) / "unitree_go2" / "scene.xml").is_file()
+        return None if ok else f"MENAGERIE_ROOT={root} has no unitree_go2/scene.xml"
+    try:
+        import mujoco_menagerie as mm
+
+        if mm.Cache().is_cached(mm.get("unitree_go2")):
+            return None
+    except Exception as exc:  # noqa: BLE001 - any failure means: not available offline
+        return f"mujoco_menagerie cache unusable ({type(exc).__name__})"
+    return (
+        "Go2 model not available offline: MENAGERIE_ROOT is unset and mujoco_menagerie has not cached unitree_go2 "
+        "(run `make demo` once online, which downloads it, or point MENAGERIE_ROOT at a menagerie checkout)"
+    )
+
+
+def pytest_collection_modifyitems(config, items) -> None:
+    reason = None
+    for item in items:
+        if item.path.name in GO2_TESTS or item.get_closest_marker("go2"):
+            reason = reason or go2_model_missing() or ""
+            if reason:
+                item.add_marker(pytest.mark.skip(reason=reason))
 
 
 @pytest.fixture

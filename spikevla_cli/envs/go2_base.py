@@ -41,7 +41,7 @@ def load_go2_spec(menagerie_root: str | None = None) -> mujoco.MjSpec:
         if not os.path.isfile(scene):
             raise SpikevlaError(
                 f"MENAGERIE_ROOT={root}: {scene} not found; point MENAGERIE_ROOT (or env.menagerie_root) at a "
-                "mujoco_menagerie checkout that contains unitree_go2/ (e.g. MENAGERIE_ROOT=../shared/menagerie)"
+                "mujoco_menagerie checkout that contains unitree_go2/, or leave both unset to download the model"
             )
         return mujoco.MjSpec.from_file(scene)
     try:
@@ -50,8 +50,9 @@ def load_go2_spec(menagerie_root: str | None = None) -> mujoco.MjSpec:
         return mm.get(C.ROBOT_NAME).spec(C.SCENE_ENTRY)
     except Exception as exc:  # network failure, missing cache, ... -> one line for the user
         raise SpikevlaError(
-            f"MENAGERIE_ROOT=<unset>: cannot load the Go2 model ({type(exc).__name__}: {exc}); set "
-            "MENAGERIE_ROOT to a mujoco_menagerie checkout containing unitree_go2/ (e.g. ../shared/menagerie)"
+            f"MENAGERIE_ROOT=<unset>: cannot load the Go2 model ({type(exc).__name__}: {exc}); unset, it is "
+            "downloaded on first use (needs the network once); offline, set MENAGERIE_ROOT to a mujoco_menagerie "
+            "checkout containing unitree_go2/"
         ) from None
 
 

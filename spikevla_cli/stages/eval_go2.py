@@ -36,9 +36,6 @@ def build_actor(ckpt: dict, env: Go2VelocityEnv, path: str) -> torch.nn.Module:
 
 def override_env(env_cfg: dict, overrides: dict, prefix: str = "eval.env_overrides") -> dict:
     """``env_cfg`` with ``overrides`` merged in (nested mappings key by key); an unknown key is an error."""
-    from spikevla_cli.schema import check
-    from spikevla_cli.schema.policy import Env
-
     out = dict(env_cfg)
     for key, value in overrides.items():
         if key not in env_cfg:
@@ -47,9 +44,23 @@ def override_env(env_cfg: dict, overrides: dict, prefix: str = "eval.env_overrid
         if isinstance(value, dict) and isinstance(env_cfg[key], dict):
             value = override_env(env_cfg[key], value, f"{prefix}.{key}")
         out[key] = value
-    if prefix == "eval.env_overrides":
-        check(Env, out, "env")
     return out
+
+
+def env_config(meta: dict, overrides: dict | None, path: str) -> dict:
+    """The checkpoint's env config (type-checked) with ``eval.env_overrides`` applied (type-checked again)."""
+    from spikevla_cli.schema import check
+    from spikevla_cli.schema.policy import Env
+
+    try:
+        check(Env, meta["env"], "infos.spikevla.env")
+    except SpikevlaError as err:
+        raise SpikevlaError(f"checkpoint={path}: {err}") from None
+    if not overrides:
+        return dict(meta["env"])
+    merged = override_env(dict(meta["env"]), overrides)
+    check(Env, merged, "eval.env_overrides")  # only the overridden values can fail here
+    return merged
 
 
 def actor_energy(actor: torch.nn.Module, counter: SpikeCounter | None, env: Go2VelocityEnv, preset) -> dict:
@@ -138,9 +149,10 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
         raise SpikevlaError(f"eval.commands={cfg.eval.commands}: expected uniform or navila")
     ckpt = load_checkpoint(str(cfg.checkpoint))
     meta = policy_io.check_checkpoint(ckpt, f"checkpoint={cfg.checkpoint}")
-    env_cfg = dict(meta["env"])
-    if cfg.eval.env_overrides:
-        env_cfg = override_env(env_cfg, OmegaConf.to_container(cfg.eval.env_overrides, resolve=True))
+    overrides = (
+        OmegaConf.to_container(cfg.eval.env_overrides, resolve=True) if cfg.eval.env_overrides else None
+    )
+    env_cfg = env_config(meta, overrides, str(cfg.checkpoint))
     num_envs = min(episodes, int(cfg.eval.num_envs))
     env = Go2VelocityEnv(env_cfg, num_envs, seed=int(cfg.seed))
     actor = build_actor(ckpt, env, str(cfg.checkpoint))

@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import json
 import os
+import socket
 import tempfile
 import time
 from collections.abc import Iterator, Mapping
@@ -152,10 +153,15 @@ def start_run(cfg: DictConfig, stage: str) -> Iterator[TrackedRun]:
     parent = active.info.run_id if active else parent_run_id()
     if parent:
         tags["mlflow.parentRunId"] = parent
+    output_dir = _output_dir()
+    # where and by whom: a rerun in the same output dir ends a run a kill -9 left RUNNING (reap_stale_runs)
+    tags.update({"spikevla.output_dir": str(output_dir), "spikevla.host": socket.gethostname(),
+                 "spikevla.pid": str(os.getpid())})  # fmt: skip
     run = client.create_run(
         exp_id, run_name=cfg.tracking.get("run_name") or _default_run_name(stage), tags=tags
     )
-    tracked = TrackedRun(client, run.info.run_id, _output_dir())
+    reap_stale_runs(client, exp_id, output_dir, run.info.run_id)
+    tracked = TrackedRun(client, run.info.run_id, output_dir)
     status = RunStatus.to_string(RunStatus.FINISHED)
     try:
         resolved = OmegaConf.to_container(cfg, resolve=True)
@@ -174,6 +180,51 @@ def start_run(cfg: DictConfig, stage: str) -> Iterator[TrackedRun]:
         raise
     finally:
         client.set_terminated(tracked.run_id, status=status)
+
+
+def reap_stale_runs(client: MlflowClient, exp_id: str, output_dir: Path, new_run: str) -> list[str]:
+    """End KILLED the runs a kill -9 left RUNNING in the same output dir (the rerun that resumes them).
+
+    Only runs started on this host whose process no longer exists are touched, so a live job elsewhere or a
+    concurrent one is never ended. Returns the ids it ended (each tagged ``spikevla.reaped_by``).
+    """
+    host, out = socket.gethostname(), str(output_dir)
+    try:
+        runs = client.search_runs(
+            [exp_id],
+            filter_string="attributes.status = 'RUNNING'",
+            max_results=200,
+            order_by=["attributes.start_time DESC"],
+        )
+    except mlflow.exceptions.MlflowException:
+        return []
+    reaped = []
+    for r in runs:
+        tags = r.data.tags
+        if (
+            r.info.run_id == new_run
+            or tags.get("spikevla.output_dir") != out
+            or tags.get("spikevla.host") != host
+        ):
+            continue
+        if _alive(int(tags.get("spikevla.pid", "0") or 0)):
+            continue
+        client.set_tag(r.info.run_id, "spikevla.reaped_by", new_run)
+        client.set_terminated(r.info.run_id, status=RunStatus.to_string(RunStatus.KILLED))
+        reaped.append(r.info.run_id)
+    return reaped
+
+
+def _alive(pid: int) -> bool:
+    if pid <= 0:
+        return False
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # exists, owned by someone else
+        return True
+    return True
 
 
 def _default_run_name(stage: str) -> str:

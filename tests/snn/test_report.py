@@ -30,15 +30,17 @@ def test_firing_rates_are_instantaneous_and_cumulative_sop_over_dense() -> None:
 
 def test_rows_price_layer_one_dense_and_the_rest_per_sop() -> None:
     err = report.FeatureError()
-    ann = torch.ones(2, 3, 4)
+    ann = torch.zeros(2, 3, 4)
+    ann[..., 0] = 1.0  # every token is the unit vector e0
     err.count(ann)
     for t in (1, 2):
-        err.add(t, ann + 0.5 / t, ann)
+        err.add(
+            t, ann + torch.eye(4)[1] * (1.0 / t), ann
+        )  # SNN error (1/t) e1, orthogonal to the ANN feature
     rows = report.rows_by_t([1, 2], {1: _stats(1), 2: _stats(2)}, err, "paper")
+    # mse = (1/t)^2 over 4 channels; cosine(e0, e0 + e1/t) = 1 / sqrt(1 + 1/t^2)
     assert rows[0]["mse"] == pytest.approx(0.25) and rows[1]["mse"] == pytest.approx(0.0625)
-    assert rows[0]["cosine"] == pytest.approx(
-        1.0
-    )  # a constant offset of a constant vector keeps the direction
+    assert rows[0]["cosine"] == pytest.approx(2**-0.5) and rows[1]["cosine"] == pytest.approx(1.25**-0.5)
     assert rows[1]["energy_j"] == pytest.approx((4.6 * 100 + 0.9 * 60) * 1e-12)
     assert rows[1]["ace"] == pytest.approx(128 * 100 + 16 * 60)
     table = report.ann2snn_table(rows)

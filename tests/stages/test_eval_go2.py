@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 import torch
+import yaml
 from mlflow.tracking import MlflowClient
 
 from tests.conftest import run_cli
@@ -70,22 +71,39 @@ def test_navila_commands_use_the_vocabulary(tiny_checkpoints, cli_overrides, mlf
     assert 0 < m["standing_lin_vel_error"] <= 0.5 + 0.1 and m["standing_ang_vel_error"] <= 0.53 + 0.1
 
 
-def test_spiking_actor_cheaper_than_same_size_ann(tiny_checkpoints, cli_overrides, mlflow_uri, tmp_path):
-    energies = {}
-    for policy in ("spike_a", "ann"):
-        over = [
-            f"hydra.run.dir={tmp_path / policy}" if o.startswith("hydra.run.dir") else o
-            for o in cli_overrides
-        ]
-        args = ["eval", "go2", f"checkpoint={tiny_checkpoints[policy]}", *SHORT, "eval.video=false", *over]
+def test_actor_energy_counts_operations_and_prices_them_by_the_preset(
+    tiny_checkpoints, cli_overrides, mlflow_uri, tmp_path
+):
+    """Operation counts do not depend on the price list; energy = MACs * E_MAC + ACs * E_AC of the chosen preset
+    (read from conf/energy/, so a stage that ignored `energy=` or hard-coded 4.6 pJ fails). That Spike-A is
+    cheaper than its ANN is a claim about the trained actor (slow test on the shipped checkpoints)."""
+    got = {}
+    for policy, preset in [("ann", "paper"), ("spike_a", "paper"), ("spike_a", "int8_45nm")]:
+        over = [f"hydra.run.dir={tmp_path / policy / preset}" if o.startswith("hydra.run.dir") else o
+                for o in cli_overrides]  # fmt: skip
+        args = ["eval", "go2", f"checkpoint={tiny_checkpoints[policy]}", *SHORT, "eval.video=false",
+                f"energy={preset}", *over]  # fmt: skip
         assert run_cli(args) == 0
         client = MlflowClient(mlflow_uri)
         exp = client.get_experiment_by_name("spikevla-eval-go2")
-        run = client.search_runs([exp.experiment_id], order_by=["attributes.start_time DESC"])[0]
-        energies[policy] = run.data.metrics["energy_uj"]
-    # ANN 48->16->16->12 = 1,216 MACs * 4.6 pJ; Spike-A pays 240 MACs + spike-driven ACs at 0.9 pJ
-    assert energies["ann"] == pytest.approx(1216 * 4.6e-6, rel=1e-6)
-    assert energies["spike_a"] > 240 * 4.6e-6
+        got[policy, preset] = client.search_runs(
+            [exp.experiment_id], order_by=["attributes.start_time DESC"]
+        )[0].data.metrics
+    price = {
+        p: yaml.safe_load((REPO / "conf" / "energy" / f"{p}.yaml").read_text())
+        for p in ("paper", "int8_45nm")
+    }
+    ann = got["ann", "paper"]
+    assert ann["energy/macs"] == 48 * 16 + 16 * 16 + 16 * 12 and ann["energy/acs"] == 0  # 48->16->16->12 MLP
+    assert ann["energy_uj"] == pytest.approx(ann["energy/macs"] * price["paper"]["e_mac_pj"] * 1e-6, rel=1e-9)
+    a, b = got["spike_a", "paper"], got["spike_a", "int8_45nm"]
+    assert (a["energy/macs"], a["energy/acs"]) == (b["energy/macs"], b["energy/acs"])  # counts ignore prices
+    # binary spikes: at most one AC per synapse and step after the dense first layer (T=3, 240->16->16->120)
+    assert 0 < a["energy/acs"] <= 3 * (240 * 16 + 16 * 16 + 16 * 120)
+    for m, p in [(a, "paper"), (b, "int8_45nm")]:
+        expect = (m["energy/macs"] * price[p]["e_mac_pj"] + m["energy/acs"] * price[p]["e_ac_pj"]) * 1e-6
+        assert m["energy_uj"] == pytest.approx(expect, rel=1e-9)
+    assert b["energy_uj"] < a["energy_uj"]
 
 
 def test_zero_action_policy_reproduces_the_standing_reference(

@@ -98,7 +98,9 @@ def test_eval_embedded_legged_cli(cli_overrides, tmp_path: Path, mlflow_uri: str
             "eval.episodes=1", "backend.render=false", "eval.plot_episodes=0", "eval.progress=false", *cli_overrides]  # fmt: skip
     assert run_cli(args) == 0
     rec = json.loads((tmp_path / "run" / "episodes.jsonl").read_text().splitlines()[0])
-    assert rec["controller"] == "scripted_trot" and rec["fell"] in (0.0, 1.0)
+    assert (
+        rec["controller"] == "scripted_trot" and rec["fell"] == 0.0
+    )  # the scripted trot does not fall on flat floors
     metrics, _ = _metrics(mlflow_uri)
     assert {"fall_rate", "collisions", "lin_vel_error", "ang_vel_error"} <= set(metrics) and metrics[
         "sr"

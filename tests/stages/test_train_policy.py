@@ -108,7 +108,7 @@ def test_ctrl_c_saves_checkpoint_and_marks_killed(cli_overrides: list[str], mlfl
 
 
 def test_sigterm_takes_the_checkpoint_path(
-    cli_overrides: list[str], mlflow_uri: str, tmp_path: Path, monkeypatch
+    cli_overrides: list[str], mlflow_uri: str, tmp_path: Path, monkeypatch, capsys
 ):
     import os
     import signal
@@ -118,10 +118,14 @@ def test_sigterm_takes_the_checkpoint_path(
     def terminated_learn(self, *args, **kwargs):
         os.kill(os.getpid(), signal.SIGTERM)
 
+    before = signal.getsignal(signal.SIGTERM)
     monkeypatch.setattr(OnPolicyRunner, "learn", terminated_learn)
-    assert run_cli(["train-policy", *TINY, *cli_overrides]) == 130
-    assert (tmp_path / "run" / "checkpoints" / "interrupted.pt").is_file()
-    assert signal.getsignal(signal.SIGTERM) is not None  # handler restored, not left pointing at the stage
+    assert run_cli(["train-policy", *TINY, *cli_overrides]) == 143  # 128 + SIGTERM, as a shell reports it
+    ckpt = torch.load(tmp_path / "run" / "checkpoints" / "interrupted.pt", weights_only=True)
+    assert ckpt["infos"]["spikevla"]["format"] == "spikevla-policy/1"
+    assert signal.getsignal(signal.SIGTERM) is before  # the CLI's and the stage's handlers are both restored
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1] == "spikevla train-policy: interrupted (signal 15, run marked KILLED)"
     _, runs = _runs(mlflow_uri)
     assert runs[0].info.status == "KILLED"
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import subprocess
+
 from spikevla_cli.tracking.params import MAX_PARAM_VALUE, chunks, flatten, git_state
 
 
@@ -20,7 +22,19 @@ def test_chunks_cover_everything_in_order() -> None:
     assert [len(p) for p in parts] == [100, 100, 50] and sum(parts, []) == list(range(250))
 
 
-def test_git_state_has_commit_and_dirty_flag() -> None:
-    state = git_state()
-    assert set(state) >= {"git.commit", "git.dirty"}
-    assert state["git.dirty"] in ("true", "false", "unknown")
+def test_git_state_reads_commit_and_dirty_flag(tmp_path) -> None:
+    def git(*args: str) -> str:
+        res = subprocess.run(["git", "-C", str(tmp_path), *args], capture_output=True, text=True, check=True)
+        return res.stdout.strip()
+
+    git("init", "-q")
+    (tmp_path / "f.txt").write_text("a")
+    git("add", "f.txt")
+    git("-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "x")
+    head = git("rev-parse", "HEAD")
+    assert git_state(tmp_path) == {"git.commit": head, "git.dirty": "false", "mlflow.source.git.commit": head}
+    (tmp_path / "f.txt").write_text("b")  # a tracked file changed
+    assert git_state(tmp_path)["git.dirty"] == "true"
+    (tmp_path / "f.txt").write_text("a")
+    (tmp_path / "new.txt").write_text("untracked files do not make a checkout dirty")
+    assert git_state(tmp_path)["git.dirty"] == "false"

@@ -1,0 +1,119 @@
+"""The validation layer: every shipped config passes, bad values name their key, the registry works."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from hydra import compose, initialize_config_module
+from hydra.core.global_hydra import GlobalHydra
+from hydra.errors import HydraException
+from omegaconf import OmegaConf
+
+from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.schema import SCHEMAS, check, format_value, register, schema_for, validate
+from spikevla_cli.schema.common import StageConfig
+from spikevla_cli.schema.fields import PosInt, Section
+
+CONF = Path(__file__).resolve().parents[2] / "conf"
+PRIMARY = sorted(p.stem for p in CONF.glob("*.yaml"))
+EXPERIMENTS = sorted(p.stem for p in (CONF / "experiment").glob("*.yaml"))
+
+
+def _compose(config: str, overrides: list[str] | None = None):
+    GlobalHydra.instance().clear()
+    with initialize_config_module("spikevla_cli.conf", version_base="1.3"):
+        return compose(config, overrides=overrides or [])
+
+
+def test_every_primary_config_has_a_schema() -> None:
+    assert set(PRIMARY) <= set(SCHEMAS), (
+        f"register a schema for {set(PRIMARY) - set(SCHEMAS)} (schema/__init__)"
+    )
+
+
+@pytest.mark.parametrize("config", PRIMARY)
+def test_shipped_defaults_validate(config: str) -> None:
+    validate(config, _compose(config))
+
+
+@pytest.mark.parametrize("experiment", EXPERIMENTS)
+def test_every_experiment_preset_validates(experiment: str) -> None:
+    for config in PRIMARY:
+        try:
+            cfg = _compose(config, [f"experiment={experiment}"])
+        except HydraException:
+            continue
+        validate(config, cfg)
+
+
+@pytest.mark.parametrize(
+    ("config", "override", "message"),
+    [
+        ("convert", "snn.percentile=abc", "snn.percentile=abc: expected a number"),
+        ("convert", "snn.timesteps=[2,1.5]", "snn.timesteps=[2,1.5]: expected an integer"),
+        ("convert", "calibration.batch_size=0", "calibration.batch_size=0: must be > 0"),
+        ("convert", "energy.e_mac_pj=nan", "energy.e_mac_pj=nan: must be a finite number"),
+        ("convert", "+extra.deep.x=inf", "extra.deep.x=inf: must be a finite number"),  # no schema names it
+        (
+            "convert",
+            "calibration.granularity=pixel",
+            "calibration.granularity=pixel: expected per_channel or per_tensor",
+        ),
+        ("train_policy", "env.episode_length_s=-5", "env.episode_length_s=-5: must be > 0"),
+        (
+            "train_policy",
+            "env.commands.lin_vel_x=[1,-1]",
+            "env.commands.lin_vel_x=[1,-1]: expected [low, high]",
+        ),
+        (
+            "train_policy",
+            "policy.class_name=builtins:print",
+            "policy.class_name=builtins:print: not an allowed",
+        ),
+        ("eval_go2", "eval.video=maybe", "eval.video=maybe: expected true or false"),
+        ("eval_vln", "metrics.dtw_threshold=0", "metrics.dtw_threshold=0: must be > 0"),
+        ("eval_vln", "tracking.uri=garbage://x", "tracking.uri=garbage://x: unsupported scheme 'garbage://'"),
+    ],
+)
+def test_bad_values_name_key_value_and_reason(config: str, override: str, message: str) -> None:
+    with pytest.raises(SpikevlaError) as err:
+        validate(config, _compose(config, [override]))
+    assert str(err.value).startswith(message) and "\n" not in str(err.value)
+
+
+def test_an_unresolvable_interpolation_is_one_line() -> None:
+    with pytest.raises(SpikevlaError, match=r"^seed=\$\{oc.env:SPIKEVLA_NOPE\}: cannot resolve"):
+        validate("convert", _compose("convert", ["seed=${oc.env:SPIKEVLA_NOPE}"]))
+
+
+def test_values_print_as_typed() -> None:
+    assert format_value([1.5, None, True, {"a": 1}]) == "[1.5,null,true,{a:1}]"
+
+
+def test_unknown_keys_pass_and_missing_keys_are_the_stage_business() -> None:
+    class Tiny(Section):
+        n: PosInt = None
+
+    check(Tiny, {"other": "anything"})  # neither the unknown key nor the absent n is an error
+    with pytest.raises(SpikevlaError, match=r"^p.n=0: must be > 0$"):
+        check(Tiny, {"n": 0}, "p")
+
+
+def test_registry_binds_a_new_stage_and_refuses_a_second_schema() -> None:
+    @register("_test_stage")
+    class TestStage(StageConfig):
+        size: PosInt = None
+
+    try:
+        assert schema_for("_test_stage") is TestStage and schema_for("_no_such_stage") is StageConfig
+        with pytest.raises(SpikevlaError, match="size=-1"):
+            check(TestStage, OmegaConf.to_container(OmegaConf.create({"size": -1})))
+        with pytest.raises(ValueError, match="already registered"):
+
+            @register("_test_stage")
+            class Other(StageConfig):
+                pass
+
+    finally:
+        SCHEMAS.pop("_test_stage")
