@@ -23,7 +23,8 @@ Writing the schema of a new stage (finetune, report, ...)::
 
 and add ``finetune`` to the import line at the bottom of this file. Types live in ``fields.py`` (``PosInt``,
 ``Fraction``, ``Range``, ...); cross-key rules are pydantic ``model_validator(mode="after")`` methods raising
-``ValueError("...")`` (the message becomes the ``<why>``). Unknown keys pass, so a schema never blocks a key
+``ValueError("...")`` (the message becomes the ``<why>``; ``fields.KeyedError(key, "...")`` names one key of
+the section). Unknown keys pass, so a schema never blocks a key
 another branch adds; a stage without a schema still gets the shared keys and the finiteness rule.
 """
 
@@ -36,6 +37,7 @@ from typing import Any
 from pydantic import ValidationError
 
 from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.schema.fields import KeyedError
 from spikevla_cli.schema.registry import SCHEMAS, register, schema_for
 
 __all__ = ["SCHEMAS", "check", "format_value", "register", "schema_for", "validate"]
@@ -79,6 +81,7 @@ def _why(err: dict) -> str:
             kind
         ]
         bound = next(iter(ctx.values()))
+        bound = int(bound) if isinstance(bound, float) and bound.is_integer() else bound
         return f"must be {op} {bound}"
     if kind == "literal_error":
         return f"expected {ctx.get('expected', '')}".replace("'", "")
@@ -119,7 +122,9 @@ def check(schema: type, data: Mapping[str, Any], prefix: str = "") -> None:
         schema.model_validate(dict(data))
     except ValidationError as exc:
         err = exc.errors()[0]
-        key, value = _locate(data, err["loc"])
+        cause = (err.get("ctx") or {}).get("error")
+        loc = (*err["loc"], cause.key) if isinstance(cause, KeyedError) else err["loc"]
+        key, value = _locate(data, loc)
         key = ".".join(k for k in (prefix, key) if k)
         raise SpikevlaError(f"{key}={format_value(value)}: {_why(err)}") from None
     hit = _non_finite(data)

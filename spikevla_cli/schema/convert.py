@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal
 
-from pydantic import Field, field_validator, model_validator
+from pydantic import AfterValidator, Field, field_validator, model_validator
 
 from spikevla_cli.schema.common import StageConfig
-from spikevla_cli.schema.fields import Bool, Fraction, Name, PosFloat, PosInt, Prob, Section, Text
+from spikevla_cli.schema.fields import Bool, Fraction, KeyedError, Name, PosFloat, PosInt, Prob, Section, Text
 from spikevla_cli.schema.registry import register
 
 
@@ -29,11 +29,11 @@ class TowerConfig(Section):
     @model_validator(mode="after")
     def _divisible(self) -> TowerConfig:
         if self.hidden_size and self.num_attention_heads and self.hidden_size % self.num_attention_heads:
-            raise ValueError(
-                f"hidden_size {self.hidden_size} is not divisible by num_attention_heads {self.num_attention_heads}"
+            raise KeyedError(
+                "hidden_size", f"not divisible by num_attention_heads={self.num_attention_heads}"
             )
         if self.image_size and self.patch_size and self.patch_size > self.image_size:
-            raise ValueError(f"patch_size {self.patch_size} is larger than image_size {self.image_size}")
+            raise KeyedError("patch_size", f"larger than image_size={self.image_size}")
         return self
 
 
@@ -45,14 +45,26 @@ class Model(Section):
     config: TowerConfig | None = None
 
 
+def _photos(v: list[str]) -> list[str]:
+    import skimage.data
+
+    unknown = [p for p in v if p.startswith("_") or not callable(getattr(skimage.data, p, None))]
+    if unknown:
+        raise ValueError(f"not a scikit-image photograph: {', '.join(unknown)} (see skimage.data)")
+    return v
+
+
+Photos = Annotated[list[Name], Field(min_length=1), AfterValidator(_photos)]
+
+
 class Data(Section):
     name: Literal["embedded", "imagenet"] = None
     root: Name | None = None
     num_eval_images: PosInt = None
     batch_size: PosInt = None
     crop_scale: Fraction = None
-    calibration_photos: Annotated[list[Name], Field(min_length=1)] = None
-    eval_photos: Annotated[list[Name], Field(min_length=1)] = None
+    calibration_photos: Photos = None
+    eval_photos: Photos = None
 
 
 class Snn(Section):

@@ -13,6 +13,14 @@ from typing import Annotated, Any
 from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, Strict
 
 
+class KeyedError(ValueError):
+    """A cross-key rule's failure that names the key at fault (``model.config.patch_size``, not ``model.config``)."""
+
+    def __init__(self, key: str, message: str) -> None:
+        super().__init__(message)
+        self.key = key
+
+
 class Section(BaseModel):
     """A config group or mapping: unknown keys pass (other branches add keys), known keys are typed."""
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 from typing import Annotated, Literal
 
-from pydantic import AfterValidator, Field, model_validator
+from pydantic import AfterValidator, Field, Strict, model_validator
 
 from spikevla_cli.schema.common import StageConfig
 from spikevla_cli.schema.fields import (
@@ -67,8 +67,8 @@ class Benchmark(Section):
     data_dir: Name = None
     scenes_dir: Name | None = None
     split: Name = None
-    roles: list[Name] = None
-    languages: list[Name] = None
+    roles: list[Annotated[str, Strict()]] = None
+    languages: list[Annotated[str, Strict()]] = None  # en-US, ...; a number is a typo
     task: Task = None
     generate: Generate = None
 
@@ -122,7 +122,7 @@ class Metrics(Section):
 
 
 class Eval(Section):
-    episodes: PosInt | None = None
+    episodes: PosInt | Literal[-1] | None = None  # null or -1: all (VLN-CE EVAL.EPISODE_COUNT)
     resume: Bool = None
     video_episodes: NonNegInt = None
     plot_episodes: NonNegInt = None

@@ -1,0 +1,173 @@
+"""Fault injection: kill -9, SIGINT and SIGTERM at random points of `eval embedded` and `train-policy`, rerun until
+done, compare with an uninterrupted run: no episode lost or duplicated, at most one checkpoint interval of
+training lost per kill, no MLflow run left RUNNING (a rerun in the same output dir ends what kill -9 left).
+
+Slow (real CLI processes): ``pytest -m slow tests/test_faults.py``; SPIKEVLA_FAULTS_REPORT=<path> writes the
+figures as JSON (docs/reliability.md quotes them); SPIKEVLA_FAULTS_SEED picks the kill points.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import random
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import torch
+from mlflow.tracking import MlflowClient
+
+REPO = Path(__file__).resolve().parents[1]
+SIGNALS = [signal.SIGKILL, signal.SIGINT, signal.SIGTERM]
+EXPECTED_CODE = {signal.SIGKILL: -9, signal.SIGINT: 130, signal.SIGTERM: 143}
+EVAL = ["eval", "embedded", "agent=oracle", "eval.episodes=8", "backend.render=false", "eval.plot_episodes=0",
+        "eval.video_episodes=0", "eval.progress=false"]  # fmt: skip
+TRAIN = ["train-policy", "experiment=policy_smoke", "train.save_interval=1", "env.episode_length_s=0.2"]
+ITERATIONS = 8
+KILLS = 6  # per stage: each signal twice
+
+
+def _launch(args: list[str], uri: str, run_dir: Path) -> subprocess.Popen:
+    argv = [sys.executable, "-m", "spikevla_cli", *args, f"tracking.uri={uri}", f"hydra.run.dir={run_dir}"]
+    return subprocess.Popen(argv, cwd=REPO, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+
+
+def _timed(args: list[str], uri: str, run_dir: Path) -> float:
+    t0 = time.time()
+    proc = _launch(args, uri, run_dir)
+    _, err = proc.communicate(timeout=900)
+    assert proc.returncode == 0, err[-2000:]
+    return time.time() - t0
+
+
+def _kill_at(proc: subprocess.Popen, delay: float, signum: int) -> tuple[int, str]:
+    """Send ``signum`` after ``delay`` s (unless the process ended first); returns (exit code, stderr)."""
+    try:
+        proc.wait(delay)
+    except subprocess.TimeoutExpired:
+        proc.send_signal(signum)
+    _, err = proc.communicate(timeout=900)
+    return proc.returncode, err
+
+
+def _runs(uri: str) -> list:
+    client = MlflowClient(uri)
+    return [r for e in client.search_experiments() for r in client.search_runs([e.experiment_id])]
+
+
+def _traceback_free(err: str) -> None:
+    assert "Traceback" not in err, err[-2000:]
+
+
+@pytest.fixture(scope="module")
+def rng() -> random.Random:
+    return random.Random(int(os.environ.get("SPIKEVLA_FAULTS_SEED", "12")))
+
+
+def _report(key: str, value: dict) -> None:
+    path = os.environ.get("SPIKEVLA_FAULTS_REPORT")
+    if path:
+        data = json.loads(Path(path).read_text()) if Path(path).is_file() else {}
+        data[key] = value
+        Path(path).write_text(json.dumps(data, indent=1))
+
+
+@pytest.mark.slow
+def test_eval_embedded_survives_random_kills(tmp_path: Path, rng: random.Random) -> None:
+    uri = f"sqlite:///{tmp_path / 'mlruns.db'}"
+    t_ref = _timed(EVAL, uri, tmp_path / "ref")
+    ref = {
+        json.loads(x)["episode_id"]: json.loads(x)
+        for x in (tmp_path / "ref" / "episodes.jsonl").read_text().splitlines()
+    }
+    run_dir, kills = tmp_path / "faulty", []
+    for i in range(KILLS):
+        signum, delay = SIGNALS[i % 3], rng.uniform(0.3, 1.0) * t_ref
+        before = (
+            len((run_dir / "episodes.jsonl").read_text().splitlines())
+            if (run_dir / "episodes.jsonl").exists()
+            else 0
+        )
+        code, err = _kill_at(_launch(EVAL, uri, run_dir), delay, signum)
+        _traceback_free(err)
+        assert code in (EXPECTED_CODE[signum], 0), (signum, code, err[-500:])
+        kills.append(
+            {
+                "signal": signal.Signals(signum).name,
+                "at_s": round(delay, 1),
+                "exit": code,
+                "episodes_before": before,
+            }
+        )
+    code, err = _kill_at(_launch(EVAL, uri, run_dir), 900, signal.SIGKILL)  # the final rerun runs to the end
+    assert code == 0, err[-2000:]
+    lines = [json.loads(x) for x in (run_dir / "episodes.jsonl").read_text().splitlines()]
+    ids = [r["episode_id"] for r in lines]
+    lost, dup = len(set(ref) - set(ids)), len(ids) - len(set(ids))
+    same = sum(
+        all(r[k] == ref[r["episode_id"]][k] for k in ("actions", "ne", "success", "spl", "ndtw"))
+        for r in lines
+    )
+    runs = _runs(uri)
+    running = sum(r.info.status == "RUNNING" for r in runs)
+    figures = {"kills": kills, "episodes": len(ref), "lost": lost, "duplicated": dup, "identical_to_uninterrupted": same,
+               "runs": {s: sum(r.info.status == s for r in runs) for s in ("FINISHED", "KILLED", "FAILED", "RUNNING")}}  # fmt: skip
+    _report("eval_embedded", figures)
+    assert lost == 0 and dup == 0 and same == len(ref) and running == 0, figures
+
+
+def _latest_checkpoint(ckpt_dir: Path) -> tuple[Path | None, int]:
+    best, it = None, -1
+    for p in ckpt_dir.glob("*.pt"):
+        try:
+            c = torch.load(p, weights_only=True)
+        except Exception:  # noqa: BLE001 - a file cut by kill -9 is skipped, as a user would
+            continue
+        if int(c["iter"]) > it:
+            best, it = p, int(c["iter"])
+    return best, it
+
+
+def _logged_iterations(uri: str, run_id: str) -> set[int]:
+    return {m.step for m in MlflowClient(uri).get_metric_history(run_id, "train/loss/value")}
+
+
+@pytest.mark.slow
+def test_train_policy_survives_random_kills(tmp_path: Path, rng: random.Random) -> None:
+    uri = f"sqlite:///{tmp_path / 'mlruns.db'}"
+    t_ref = _timed([*TRAIN, f"train.iterations={ITERATIONS}"], uri, tmp_path / "ref")
+    run_dir, kills, done = tmp_path / "faulty", [], 0  # done: iterations kept in the newest checkpoint
+    for i in range(KILLS):
+        if done >= ITERATIONS:
+            break
+        ckpt, it = _latest_checkpoint(run_dir / "checkpoints")
+        args = [*TRAIN, f"train.iterations={ITERATIONS - done}", *([f"train.resume={ckpt}"] if ckpt else [])]
+        signum, delay = SIGNALS[i % 3], rng.uniform(0.3, 1.0) * t_ref
+        known = {r.info.run_id for r in _runs(uri)}
+        code, err = _kill_at(_launch(args, uri, run_dir), delay, signum)
+        _traceback_free(err)
+        assert code in (EXPECTED_CODE[signum], 0), (signum, code, err[-500:])
+        new = [r for r in _runs(uri) if r.info.run_id not in known]
+        trained = max((max(_logged_iterations(uri, r.info.run_id), default=-1) for r in new), default=-1) + 1
+        _, kept = _latest_checkpoint(run_dir / "checkpoints")
+        kills.append({"signal": signal.Signals(signum).name, "at_s": round(delay, 1), "exit": code,
+                      "trained_to": trained, "checkpoint_iter": kept, "lost": max(0, trained - (kept + 1))})  # fmt: skip
+        done = kept + 1
+    if done < ITERATIONS:
+        ckpt, _ = _latest_checkpoint(run_dir / "checkpoints")
+        args = [*TRAIN, f"train.iterations={ITERATIONS - done}", *([f"train.resume={ckpt}"] if ckpt else [])]
+        code, err = _kill_at(_launch(args, uri, run_dir), 900, signal.SIGKILL)
+        assert code == 0, err[-2000:]
+    final = torch.load(run_dir / "checkpoints" / "last.pt", weights_only=True)
+    runs = _runs(uri)
+    figures = {"kills": kills, "iterations": ITERATIONS, "final_iter": int(final["iter"]),
+               "max_lost": max((k["lost"] for k in kills), default=0), "save_interval": 1,
+               "runs": {s: sum(r.info.status == s for r in runs) for s in ("FINISHED", "KILLED", "FAILED", "RUNNING")}}  # fmt: skip
+    _report("train_policy", figures)
+    assert final["iter"] == ITERATIONS - 1 and figures["max_lost"] <= 1 and figures["runs"]["RUNNING"] == 0, (
+        figures
+    )
