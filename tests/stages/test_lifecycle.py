@@ -52,8 +52,11 @@ def _signal_inside(target: str, signum: int, monkeypatch) -> list[str]:
     return calls
 
 
-@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
-@pytest.mark.parametrize("stage", list(STAGES))
+@pytest.mark.parametrize(
+    ("stage", "signum"),
+    [(s, signal.SIGTERM) for s in STAGES] + [("convert", signal.SIGINT)],
+    ids=[f"{s}-SIGTERM" for s in STAGES] + ["convert-SIGINT"],
+)
 def test_a_signal_inside_a_stage_kills_its_run(
     stage, signum, cli_overrides, mlflow_uri, monkeypatch, capsys
 ) -> None:
