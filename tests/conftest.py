@@ -11,11 +11,11 @@ import pytest
 REPO = Path(__file__).resolve().parents[1]
 
 # Before any test module imports mujoco / mujoco_menagerie: a headless GL backend, and the Go2 model from a
-# local mujoco_menagerie copy when one sits where the Makefile looks (MENAGERIE_LOCAL, as on CI); values already
+# local mujoco_menagerie copy at MENAGERIE_LOCAL when that folder exists (the Makefile's rule); values already
 # set by the caller win. Without any, the Go2 tests skip (they never download: see go2_model_missing).
-_menagerie = Path(os.environ.get("MENAGERIE_LOCAL", REPO.parent / "shared" / "menagerie"))
+_menagerie = Path(os.environ.get("MENAGERIE_LOCAL", "/nonexistent"))
 if (_menagerie / "unitree_go2").is_dir():
-    os.environ.setdefault("MENAGERIE_ROOT", str(_menagerie))
+    os.environ.setdefault("MENAGERIE_ROOT", str(_menagerie.resolve()))
 os.environ.setdefault("MUJOCO_GL", "osmesa")
 os.environ.setdefault("PYOPENGL_PLATFORM", os.environ["MUJOCO_GL"])
 os.environ.pop("MLFLOW_TRACKING_URI", None)  # tests never log into a user's store

@@ -60,7 +60,7 @@ Dims = Annotated[list[PosInt], Field(min_length=1)]  # hidden layer sizes
 
 
 def _device(v: str) -> str:
-    if not re.fullmatch(r"auto|cpu|cuda(:\d+)?|mps", v):
+    if not re.fullmatch(r"auto|cpu|cuda(:\d+)?", v):
         raise ValueError("expected auto, cpu, cuda or cuda:N")
     return v
 
