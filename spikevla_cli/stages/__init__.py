@@ -47,7 +47,9 @@ def execute(stage: Stage, cfg: DictConfig) -> dict[str, float]:
         signals.set_phase("startup")
     except SpikevlaError as err:
         print(f"spikevla {stage.name}: error: {err}", file=sys.stderr)
-        if tracking.in_multirun():  # the run is FAILED; let the sweep's other jobs go on, exit 2 at the end
+        if (
+            tracking.in_multirun()
+        ):  # the job failed (its run, if any, FAILED): the other jobs go on, exit 2 at the end
             from spikevla_cli.tracking import sweep
 
             sweep.mark_failed(str(err))
@@ -89,7 +91,7 @@ def hydra_entry(stage: Stage, args: Sequence[str]) -> None:
     saved, saved_env = sys.argv, os.environ.get("HYDRA_FULL_ERROR")
     sys.argv = [prog, *flags, *overrides]
     os.environ["HYDRA_FULL_ERROR"] = (
-        "1"  # Hydra re-raises its errors instead of printing them: we reword them
+        "1"  # Hydra re-raises its errors instead of printing them; reworded below
     )
     sweep.last_sweep.clear()
     _job["started"] = False
@@ -106,11 +108,8 @@ def hydra_entry(stage: Stage, args: Sequence[str]) -> None:
         raise
     except Exception as exc:
         multirun = "-m" in flags or "--multirun" in flags
-        msg = (
-            None
-            if _job["started"] and isinstance(exc, OSError)
-            else hydra_argv.reword(exc, overrides, multirun)
-        )
+        late = _job["started"] and isinstance(exc, OSError)  # a stage's own OSError is a bug: traceback
+        msg = None if late else hydra_argv.reword(exc, overrides, multirun)
         if msg is None:
             raise
         print(f"{prog}: error: {msg}", file=sys.stderr)
