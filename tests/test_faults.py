@@ -28,7 +28,7 @@ EVAL = ["eval", "embedded", "agent=oracle", "eval.episodes=8", "backend.render=f
         "eval.video_episodes=0", "eval.progress=false"]  # fmt: skip
 TRAIN = ["train-policy", "experiment=policy_smoke", "train.save_interval=1", "env.episode_length_s=0.2"]
 ITERATIONS = 8
-KILLS = 6  # per stage: each signal twice
+KILLS = int(os.environ.get("SPIKEVLA_FAULTS_KILLS", "6"))  # per stage, signals in turn (6: each twice)
 
 
 def _launch(args: list[str], uri: str, run_dir: Path) -> subprocess.Popen:
