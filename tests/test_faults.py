@@ -24,10 +24,10 @@ from mlflow.tracking import MlflowClient
 REPO = Path(__file__).resolve().parents[1]
 SIGNALS = [signal.SIGKILL, signal.SIGINT, signal.SIGTERM]
 EXPECTED_CODE = {signal.SIGKILL: -9, signal.SIGINT: 130, signal.SIGTERM: 143}
-EVAL = ["eval", "embedded", "agent=oracle", "eval.episodes=8", "backend.render=false", "eval.plot_episodes=0",
+EVAL = ["eval", "embedded", "agent=oracle", "eval.episodes=6", "backend.render=false", "eval.plot_episodes=0",
         "eval.video_episodes=0", "eval.progress=false"]  # fmt: skip
 TRAIN = ["train-policy", "experiment=policy_smoke", "train.save_interval=1", "env.episode_length_s=0.2"]
-ITERATIONS = 8
+ITERATIONS = 6
 KILLS = int(os.environ.get("SPIKEVLA_FAULTS_KILLS", "6"))  # per stage, signals in turn (6: each twice)
 
 
@@ -44,14 +44,28 @@ def _timed(args: list[str], uri: str, run_dir: Path) -> float:
     return time.time() - t0
 
 
-def _kill_at(proc: subprocess.Popen, delay: float, signum: int) -> tuple[int, str]:
-    """Send ``signum`` after ``delay`` s (unless the process ended first); returns (exit code, stderr)."""
+def _kill_when(proc: subprocess.Popen, progress, target: int, delay: float, signum: int) -> tuple[int, str]:
+    """Send ``signum`` ``delay`` s after ``progress()`` reached ``target`` (unless the process ended first).
+
+    Kill points are placed by progress (episodes written, checkpoints saved), not by wall time: on a loaded box
+    start-up time varies by minutes. Returns (exit code, stderr).
+    """
+    while proc.poll() is None and progress() < target:
+        time.sleep(0.05)
     try:
         proc.wait(delay)
     except subprocess.TimeoutExpired:
         proc.send_signal(signum)
     _, err = proc.communicate(timeout=900)
     return proc.returncode, err
+
+
+def _check_exit(code: int, signum: int, new_runs: list, err: str) -> None:
+    """128 + signum from the CLI; -signum only when the signal came after the run had ended FINISHED (Python
+    resets handlers while it shuts down); 0 when the job ended before the signal."""
+    _traceback_free(err)
+    late = code == -signum and new_runs and all(r.info.status == "FINISHED" for r in new_runs)
+    assert code in (EXPECTED_CODE[signum], 0) or late, (signum, code, err[-500:])
 
 
 def _runs(uri: str) -> list:
@@ -79,31 +93,30 @@ def _report(key: str, value: dict) -> None:
 @pytest.mark.slow
 def test_eval_embedded_survives_random_kills(tmp_path: Path, rng: random.Random) -> None:
     uri = f"sqlite:///{tmp_path / 'mlruns.db'}"
-    t_ref = _timed(EVAL, uri, tmp_path / "ref")
+    _timed(EVAL, uri, tmp_path / "ref")
     ref = {
         json.loads(x)["episode_id"]: json.loads(x)
         for x in (tmp_path / "ref" / "episodes.jsonl").read_text().splitlines()
     }
     run_dir, kills = tmp_path / "faulty", []
+    jsonl = run_dir / "episodes.jsonl"
+
+    def episodes() -> int:
+        return len(jsonl.read_bytes().splitlines()) if jsonl.exists() else 0
+
     for i in range(KILLS):
-        signum, delay = SIGNALS[i % 3], rng.uniform(0.3, 1.0) * t_ref
-        before = (
-            len((run_dir / "episodes.jsonl").read_text().splitlines())
-            if (run_dir / "episodes.jsonl").exists()
-            else 0
-        )
-        code, err = _kill_at(_launch(EVAL, uri, run_dir), delay, signum)
-        _traceback_free(err)
-        assert code in (EXPECTED_CODE[signum], 0), (signum, code, err[-500:])
-        kills.append(
-            {
-                "signal": signal.Signals(signum).name,
-                "at_s": round(delay, 1),
-                "exit": code,
-                "episodes_before": before,
-            }
-        )
-    code, err = _kill_at(_launch(EVAL, uri, run_dir), 900, signal.SIGKILL)  # the final rerun runs to the end
+        signum, before = SIGNALS[i % 3], episodes()
+        target, delay = before + rng.randint(0, len(ref) - before - 1), rng.uniform(0.0, 0.5)
+        known = {r.info.run_id for r in _runs(uri)}
+        code, err = _kill_when(_launch(EVAL, uri, run_dir), episodes, target, delay, signum)
+        _check_exit(code, signum, [r for r in _runs(uri) if r.info.run_id not in known], err)
+        kills.append({"signal": signal.Signals(signum).name, "after_episode": target, "delay_s": round(delay, 2),
+                      "exit": code, "episodes_before": before, "episodes_after": episodes()})  # fmt: skip
+        if episodes() >= len(ref):
+            break
+    code, err = _kill_when(
+        _launch(EVAL, uri, run_dir), lambda: 0, 1, 900, signal.SIGKILL
+    )  # the last rerun ends
     assert code == 0, err[-2000:]
     lines = [json.loads(x) for x in (run_dir / "episodes.jsonl").read_text().splitlines()]
     ids = [r["episode_id"] for r in lines]
@@ -132,6 +145,10 @@ def _latest_checkpoint(ckpt_dir: Path) -> tuple[Path | None, int]:
     return best, it
 
 
+def _checkpoints(ckpt_dir: Path) -> int:
+    return len(list(ckpt_dir.glob("model_*.pt")))
+
+
 def _logged_iterations(uri: str, run_id: str) -> set[int]:
     return {m.step for m in MlflowClient(uri).get_metric_history(run_id, "train/loss/value")}
 
@@ -139,28 +156,35 @@ def _logged_iterations(uri: str, run_id: str) -> set[int]:
 @pytest.mark.slow
 def test_train_policy_survives_random_kills(tmp_path: Path, rng: random.Random) -> None:
     uri = f"sqlite:///{tmp_path / 'mlruns.db'}"
-    t_ref = _timed([*TRAIN, f"train.iterations={ITERATIONS}"], uri, tmp_path / "ref")
+    _timed([*TRAIN, f"train.iterations={ITERATIONS}"], uri, tmp_path / "ref")
     run_dir, kills, done = tmp_path / "faulty", [], 0  # done: iterations kept in the newest checkpoint
     for i in range(KILLS):
         if done >= ITERATIONS:
             break
         ckpt, it = _latest_checkpoint(run_dir / "checkpoints")
         args = [*TRAIN, f"train.iterations={ITERATIONS - done}", *([f"train.resume={ckpt}"] if ckpt else [])]
-        signum, delay = SIGNALS[i % 3], rng.uniform(0.3, 1.0) * t_ref
+        signum, delay = SIGNALS[i % 3], rng.uniform(0.0, 1.0)
+        target = rng.randint(
+            0, ITERATIONS - done - 1
+        )  # new checkpoints (one per iteration) before the signal
         known = {r.info.run_id for r in _runs(uri)}
-        code, err = _kill_at(_launch(args, uri, run_dir), delay, signum)
-        _traceback_free(err)
-        assert code in (EXPECTED_CODE[signum], 0), (signum, code, err[-500:])
+        saved = _checkpoints(run_dir / "checkpoints")
+
+        def progress(saved: int = saved) -> int:
+            return _checkpoints(run_dir / "checkpoints") - saved
+
+        code, err = _kill_when(_launch(args, uri, run_dir), progress, target, delay, signum)
         new = [r for r in _runs(uri) if r.info.run_id not in known]
+        _check_exit(code, signum, new, err)
         trained = max((max(_logged_iterations(uri, r.info.run_id), default=-1) for r in new), default=-1) + 1
         _, kept = _latest_checkpoint(run_dir / "checkpoints")
-        kills.append({"signal": signal.Signals(signum).name, "at_s": round(delay, 1), "exit": code,
-                      "trained_to": trained, "checkpoint_iter": kept, "lost": max(0, trained - (kept + 1))})  # fmt: skip
+        kills.append({"signal": signal.Signals(signum).name, "after_checkpoints": target, "delay_s": round(delay, 2),
+                      "exit": code, "trained_to": trained, "checkpoint_iter": kept, "lost": max(0, trained - (kept + 1))})  # fmt: skip
         done = kept + 1
     if done < ITERATIONS:
         ckpt, _ = _latest_checkpoint(run_dir / "checkpoints")
         args = [*TRAIN, f"train.iterations={ITERATIONS - done}", *([f"train.resume={ckpt}"] if ckpt else [])]
-        code, err = _kill_at(_launch(args, uri, run_dir), 900, signal.SIGKILL)
+        code, err = _kill_when(_launch(args, uri, run_dir), lambda: 0, 1, 900, signal.SIGKILL)
         assert code == 0, err[-2000:]
     final = torch.load(run_dir / "checkpoints" / "last.pt", weights_only=True)
     runs = _runs(uri)

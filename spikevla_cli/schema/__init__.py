@@ -85,6 +85,8 @@ def _why(err: dict) -> str:
         return f"must be {op} {bound}"
     if kind == "literal_error":
         return f"expected {ctx.get('expected', '')}".replace("'", "")
+    if kind == "string_too_short":
+        return "must not be empty"
     if kind in ("too_short", "too_long"):
         lo = ctx.get("min_length", ctx.get("max_length"))
         return f"expected {lo} item{'s' * (lo != 1)} ({ctx.get('actual_length')} given)" if lo else err["msg"]
@@ -121,7 +123,8 @@ def check(schema: type, data: Mapping[str, Any], prefix: str = "") -> None:
     try:
         schema.model_validate(dict(data))
     except ValidationError as exc:
-        err = exc.errors()[0]
+        # a union (``PosInt | list[PosInt]``) reports every branch: the deepest names what is wrong inside the value
+        err = max(exc.errors(), key=lambda e: len(e["loc"]))
         cause = (err.get("ctx") or {}).get("error")
         loc = (*err["loc"], cause.key) if isinstance(cause, KeyedError) else err["loc"]
         key, value = _locate(data, loc)
