@@ -52,6 +52,7 @@ test-habitat:
 lint:
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
+	$(BIN)/lint-imports  # import-linter contracts in pyproject.toml: layers point down, no cycles
 
 format:
 	$(BIN)/ruff check --fix .

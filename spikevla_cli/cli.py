@@ -7,24 +7,13 @@ Hydra owns the rest of argv, so ``-m`` sweeps, launchers, ``--cfg job``, ``--hel
 
 from __future__ import annotations
 
-import importlib
 import sys
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from collections.abc import Sequence
 
-CONFIG_PATH = "pkg://spikevla_cli.conf"
+# The registry points down at the stages package (Stage, load_task, the life cycle); stages never import cli.
+from spikevla_cli.stages import CONFIG_PATH, Stage, load_task
 
-
-@dataclass(frozen=True)
-class Stage:
-    """One command: ``name`` as typed, its primary config, its task ``"module:function"`` and a help line."""
-
-    name: str
-    config: str
-    task: str
-    help: str
-    overrides: tuple[str, ...] = ()
-
+__all__ = ["CONFIG_PATH", "STAGES", "Stage", "load_task", "main", "resolve"]
 
 # name -> Stage, or name -> {positional benchmark -> Stage} for commands like `spikevla eval r2r`.
 STAGES: dict[str, Stage | dict[str, Stage]] = {
@@ -94,12 +83,6 @@ def resolve(argv: Sequence[str]) -> tuple[Stage, list[str]]:
     return entry[rest[0]], rest[1:]
 
 
-def load_task(stage: Stage) -> Callable:
-    """Import the stage's task function lazily, so `spikevla --help` stays fast and light."""
-    module, _, func = stage.task.partition(":")
-    return getattr(importlib.import_module(module), func)
-
-
 def main(argv: Sequence[str] | None = None) -> None:
     """Console entry point (``spikevla``) and ``python -m spikevla_cli``."""
     argv = list(sys.argv[1:] if argv is None else argv)
@@ -107,7 +90,7 @@ def main(argv: Sequence[str] | None = None) -> None:
         print(_usage())
         raise SystemExit(0 if argv else 2)
     stage, rest = resolve(argv)
-    from spikevla_cli.stages import hydra_entry  # imported here: hydra/torch load only for real stages
+    from spikevla_cli.stages import hydra_entry
 
     hydra_entry(stage, [*stage.overrides, *rest])
 

@@ -7,17 +7,40 @@ and stays short: it wires the parts (models, snn, envs, vln, energy) together. E
 
 from __future__ import annotations
 
+import importlib
 import logging
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import hydra
-from omegaconf import DictConfig
-
-from spikevla_cli.cli import CONFIG_PATH, Stage, load_task
 from spikevla_cli.errors import SpikevlaError
 
+if TYPE_CHECKING:  # hydra/omegaconf load only when a stage really runs: `spikevla --help` stays fast
+    from omegaconf import DictConfig
+
 log = logging.getLogger(__name__)
+CONFIG_PATH = "pkg://spikevla_cli.conf"
+
+
+@dataclass(frozen=True)
+class Stage:
+    """One command: ``name`` as typed, its primary config, its task ``"module:function"`` and a help line.
+
+    The registry of commands (``spikevla_cli/cli.py``) holds these; the life cycle below runs them.
+    """
+
+    name: str
+    config: str
+    task: str
+    help: str
+    overrides: tuple[str, ...] = ()
+
+
+def load_task(stage: Stage) -> Callable:
+    """Import the stage's task function lazily, so `spikevla --help` stays fast and light."""
+    module, _, func = stage.task.partition(":")
+    return getattr(importlib.import_module(module), func)
 
 
 def execute(stage: Stage, cfg: DictConfig) -> dict[str, float]:
@@ -45,6 +68,7 @@ def execute(stage: Stage, cfg: DictConfig) -> dict[str, float]:
 
 def hydra_entry(stage: Stage, args: Sequence[str]) -> None:
     """Hand argv to a ``hydra.main`` bound to the stage's primary config."""
+    import hydra
 
     @hydra.main(version_base="1.3", config_path=CONFIG_PATH, config_name=stage.config)
     def _main(cfg: DictConfig) -> float | None:

@@ -4,6 +4,6 @@ Public API: ``start_run(cfg, stage)`` (context manager yielding a ``TrackedRun``
 """
 
 from spikevla_cli.tracking.run import TrackedRun, start_run
-from spikevla_cli.tracking.sweep import in_multirun
+from spikevla_cli.tracking.job import in_multirun
 
 __all__ = ["TrackedRun", "in_multirun", "start_run"]

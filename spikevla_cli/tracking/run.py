@@ -19,7 +19,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.tracking.params import METRICS_PER_BATCH, PARAMS_PER_BATCH, chunks, flatten, git_state
-from spikevla_cli.tracking.sweep import parent_run_id
+from spikevla_cli.tracking.job import in_multirun, parent_run_id
 
 
 class TrackedRun:
@@ -172,8 +172,6 @@ def _default_run_name(stage: str) -> str:
     """``convert 12:03:55`` or, in a sweep, ``convert #1 snn.percentile=99.9`` (MLflow's own random names
     repeat across jobs because every job seeds Python's RNG with the same ``seed``)."""
     from hydra.core.hydra_config import HydraConfig
-
-    from spikevla_cli.tracking.sweep import in_multirun
 
     if in_multirun():
         job = HydraConfig.get().job

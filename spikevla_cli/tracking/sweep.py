@@ -12,39 +12,32 @@ import os
 from pathlib import Path
 from typing import Any
 
-from hydra.core.hydra_config import HydraConfig
 from hydra.experimental.callback import Callback
-from hydra.types import RunMode
 from omegaconf import DictConfig
 
-PARENT_FILE = ".mlflow_parent_run_id"
-PARENT_ENV = "SPIKEVLA_MLFLOW_PARENT_RUN_ID"
+# One way only: the callback (launching side) uses run.py to connect; run.py and the jobs read where they sit
+# in a sweep from job.py, which imports neither.
+from spikevla_cli.tracking.job import PARENT_ENV, PARENT_FILE, in_multirun, parent_run_id
+from spikevla_cli.tracking.params import git_state
+from spikevla_cli.tracking.run import connect
+
+__all__ = [
+    "PARENT_ENV",
+    "PARENT_FILE",
+    "MlflowSweepCallback",
+    "close_open_parents",
+    "in_multirun",
+    "parent_run_id",
+]
 
 _open: list[MlflowSweepCallback] = []  # parents of this process not yet ended
 last_sweep: dict[str, int] = {}  # {"jobs": n, "failed": k} of the last multirun ended in this process
-
-
-def in_multirun() -> bool:
-    """True inside a job of a Hydra multirun (``-m``)."""
-    return HydraConfig.initialized() and HydraConfig.get().mode == RunMode.MULTIRUN
 
 
 def close_open_parents(status: str = "FAILED") -> None:
     """End parents whose multirun stopped early (a job raised); called by the CLI and at exit."""
     for callback in list(_open):
         callback._finish(status)
-
-
-def parent_run_id() -> str | None:
-    """The sweep parent's run id when this job runs inside a Hydra multirun, else None."""
-    if not in_multirun():
-        return None
-    hc = HydraConfig.get()
-    for candidate in (Path(hc.sweep.dir), Path(hc.runtime.output_dir).parent):
-        marker = candidate / PARENT_FILE
-        if marker.is_file():
-            return marker.read_text().strip() or None
-    return os.environ.get(PARENT_ENV) or None
 
 
 class MlflowSweepCallback(Callback):
@@ -58,9 +51,6 @@ class MlflowSweepCallback(Callback):
     def on_multirun_start(self, config: DictConfig, **kwargs: Any) -> None:
         if not self.enabled:
             return
-        from spikevla_cli.tracking.params import git_state
-        from spikevla_cli.tracking.run import connect
-
         client, exp_id = connect(config)
         stage = str(config.hydra.job.name)
         run = client.create_run(
