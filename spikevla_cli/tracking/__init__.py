@@ -3,7 +3,7 @@
 Public API: ``start_run(cfg, stage)`` (context manager yielding a ``TrackedRun``) and ``TrackedRun``.
 """
 
-from spikevla_cli.tracking.run import TrackedRun, start_run
 from spikevla_cli.tracking.job import in_multirun
+from spikevla_cli.tracking.run import TrackedRun, start_run
 
 __all__ = ["TrackedRun", "in_multirun", "start_run"]

@@ -18,8 +18,8 @@ from mlflow.tracking import MlflowClient
 from omegaconf import DictConfig, OmegaConf
 
 from spikevla_cli.errors import SpikevlaError
-from spikevla_cli.tracking.params import METRICS_PER_BATCH, PARAMS_PER_BATCH, chunks, flatten, git_state
 from spikevla_cli.tracking.job import in_multirun, parent_run_id
+from spikevla_cli.tracking.params import METRICS_PER_BATCH, PARAMS_PER_BATCH, chunks, flatten, git_state
 
 
 class TrackedRun:
