@@ -26,6 +26,12 @@ STAGES: dict[str, Stage | dict[str, Stage]] = {
         "spikevla_cli.stages.train_policy:run",
         "Spike-A: PPO training of the population-coded spiking actor (Go2, MuJoCo)",
     ),
+    "report": Stage(
+        "report",
+        "report",
+        "spikevla_cli.stages.report:run",
+        "MLflow runs -> the paper's tables + plots (report.md/.tex)",
+    ),
     "eval": {
         "go2": Stage(
             "eval go2", "eval_go2", "spikevla_cli.stages.eval_go2:run", "velocity tracking of a Go2 policy"
