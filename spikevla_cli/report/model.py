@@ -112,6 +112,6 @@ def paper_rows(key: str) -> tuple[list[Row], str]:
     cols = block["columns"]
     rows = []
     for values in block["rows"]:
-        cells = {c: v for c, v in zip(cols[1:], values[1:]) if v is not None}
+        cells = {c: v for c, v in zip(cols[1:], values[1:], strict=True) if v is not None}
         rows.append(Row(str(values[0]), cells, paper=True))
     return rows, str(block["source"])

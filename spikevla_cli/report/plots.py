@@ -39,7 +39,7 @@ def mse_energy(store: RunStore, out: Path, paper: bool) -> list[Figure]:
         (axes[0], "mse", "MSE (final-layer features)", 1),
         (axes[1], "energy_j", "energy (J/image)", 4),
     ):
-        steps, values = zip(*store.history(run, key)) if store.history(run, key) else ((), ())
+        steps, values = zip(*store.history(run, key), strict=True) if store.history(run, key) else ((), ())
         ax.plot(steps, values, "o-", label=f"ours ({run.param('model.name', default='?')})")
         if paper:
             rows = paper_values()["ann2sn"]["rows"]
@@ -66,11 +66,11 @@ def training_curves(store: RunStore, out: Path) -> list[Figure]:
             continue
         fig, axes = plt.subplots(1, len(CURVES), figsize=(12, 3.2))
         for run in runs:
-            for ax, metric in zip(axes, CURVES):
+            for ax, metric in zip(axes, CURVES, strict=True):
                 hist = store.history(run, metric)
                 if hist:
-                    ax.plot(*zip(*hist), label=f"{param.split('.')[-1]}={run.param(param)}")
-        for ax, (metric, name) in zip(axes, CURVES.items()):
+                    ax.plot(*zip(*hist, strict=True), label=f"{param.split('.')[-1]}={run.param(param)}")
+        for ax, name in zip(axes, CURVES.values(), strict=True):
             ax.set(xlabel="PPO iteration", ylabel=name)
             ax.legend(fontsize=7)
         figs.append((_save(fig, out, f"curves_{key}.png"), f"{key}: training curves per {param} value"))
@@ -107,7 +107,7 @@ def module_energy(store: RunStore, out: Path) -> list[Figure]:
     if not bars:
         return []
     fig, axes = plt.subplots(1, len(bars), figsize=(3.2 * len(bars), 3.2), squeeze=False)
-    for ax, (name, a, s, unit) in zip(axes[0], bars):
+    for ax, (name, a, s, unit) in zip(axes[0], bars, strict=True):
         ax.bar(["ANN", "SNN"], [a, s], color=["tab:gray", "tab:orange"])
         ax.set(title=name, ylabel=unit, yscale="log")
         ax.text(1, s, f"{s / a:.2f}x", ha="center", va="bottom", fontsize=8)
