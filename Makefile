@@ -12,7 +12,7 @@ export MENAGERIE_ROOT MUJOCO_GL
 
 HABITAT_VENV ?= .venv-habitat
 
-.PHONY: setup system-deps demo test test-slow test-all test-habitat lint format clean
+.PHONY: setup system-deps demo mlflow-server test test-slow test-all test-habitat lint format clean
 
 setup: system-deps
 	$(PYTHON) -m venv $(VENV)
@@ -24,12 +24,35 @@ setup: system-deps
 system-deps:
 	bash scripts/install_system_deps.sh
 
-# The main job on the embedded default: Spike-V conversion, VLN eval of the oracle on the embedded houses,
-# and velocity tracking of the shipped Spike-A checkpoint (all logged to ./mlruns.db).
+# The main job on the embedded default (<= 10 min on 2 CPU cores): Spike-V conversion -> VLN eval of the oracle and
+# the baselines on the embedded houses (discrete; legged with the shipped Spike-A walking) -> Go2 tracking of the
+# shipped ANN and Spike-A -> `spikevla report` of exactly these runs (tag demo:<DEMO_ID>), printed and left in DEMO_OUT.
+# The VLA and Spike-L rows join when those stages land; until then the report says they are missing.
+DEMO_ID := $(shell date +%Y%m%d-%H%M%S)
+DEMO_OUT ?= outputs/demo/report
+# legged episodes (the Go2 walks each action at 50 Hz, the slowest part of the demo)
+DEMO_LEGGED_EPISODES ?= 12
+DEMO_TAG = ++tracking.tags.demo=$(DEMO_ID)
 demo:
-	$(BIN)/spikevla convert
-	$(BIN)/spikevla eval embedded agent=oracle
-	$(BIN)/spikevla eval go2 checkpoint=data/checkpoints/spike_a_go2_flat.pt
+	$(BIN)/spikevla convert $(DEMO_TAG)
+	$(BIN)/spikevla eval embedded experiment=paper_tables12_embedded eval.progress=false $(DEMO_TAG)
+	$(BIN)/spikevla eval embedded experiment=paper_table3_legged hydra.sweeper.params.agent=oracle eval.episodes=$(DEMO_LEGGED_EPISODES) eval.progress=false $(DEMO_TAG)
+	$(BIN)/spikevla eval go2 experiment=paper_table4 $(DEMO_TAG)
+	$(BIN)/spikevla report report.tag=demo:$(DEMO_ID) report.out=$(DEMO_OUT)
+
+# A shared MLflow tracking server (sqlite backend + served artifact root) on loopback by default; point stages at it
+# with `tracking.uri=http://$(MLFLOW_HOST):$(MLFLOW_PORT)` (or MLFLOW_TRACKING_URI). Parallel sweep jobs log through
+# it instead of writing one sqlite file concurrently. MLFLOW_HOST=0.0.0.0 exposes it to the network: only on a
+# trusted cluster network (the server has no authentication).
+MLFLOW_HOST ?= 127.0.0.1
+MLFLOW_PORT ?= 5000
+MLFLOW_STORE ?= mlflow-server
+MLFLOW_WORKERS ?= 2
+mlflow-server:
+	mkdir -p $(MLFLOW_STORE)/artifacts
+	$(BIN)/mlflow server --host $(MLFLOW_HOST) --port $(MLFLOW_PORT) --workers $(MLFLOW_WORKERS) \
+		--backend-store-uri sqlite:///$(abspath $(MLFLOW_STORE))/mlflow.db \
+		--artifacts-destination $(abspath $(MLFLOW_STORE))/artifacts
 
 test:
 	$(BIN)/pytest -m "not slow" -q
@@ -59,4 +82,4 @@ format:
 	$(BIN)/ruff format .
 
 clean:
-	rm -rf outputs multirun mlruns.db mlartifacts .pytest_cache
+	rm -rf outputs multirun mlruns.db mlartifacts .pytest_cache  # not mlflow-server/: a shared store

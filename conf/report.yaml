@@ -13,7 +13,7 @@ device: cpu
 report:
   experiments: null      # null: every experiment of the store but the report's own; or e.g. [spikevla-convert, spikevla-eval-vln]
   parent_run: null       # a run id: only its descendants (a sweep's parent run, your own parent run)
-  tag: null              # key=value: only runs tagged spikevla.<key>=value (tracking.tags.<key>=value); a dotted key is literal
+  tag: null              # key:value: only runs tagged spikevla.<key>=value (tracking.tags.<key>=value); a dotted key is literal
   status: [FINISHED]     # FAILED / KILLED runs never fill a cell unless listed here
   paper_values: on       # on|off: the paper's published numbers beside ours, labelled "paper:"
   formats: [md, tex]     # report.md, report.tex

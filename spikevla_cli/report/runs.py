@@ -97,12 +97,18 @@ class RunStore:
 
 
 def parse_tag(tag: str | None) -> tuple[str, str] | None:
-    """``"table=ann2sn"`` -> ``("spikevla.table", "ann2sn")``; ``"mlflow.user=x"`` keeps its dotted key."""
+    """``"table:ann2sn"`` or ``"table=ann2sn"`` -> ``("spikevla.table", "ann2sn")``; a dotted key stays literal.
+
+    ``key:value`` needs no quoting on Hydra's command line (``report.tag=demo:1``); ``key=value`` must be quoted
+    there (``'report.tag="demo=1"'``).
+    """
     if tag in (None, "", "null"):
         return None
-    key, sep, value = str(tag).partition("=")
-    if not sep or not key:
-        raise SpikevlaError(f"report.tag={tag}: expected key=value (e.g. report.tag=demo=1)")
+    text = str(tag)
+    sep_at = min((i for i in (text.find("="), text.find(":")) if i >= 0), default=-1)
+    key, value = (text[:sep_at], text[sep_at + 1 :]) if sep_at > 0 else ("", "")
+    if not key:
+        raise SpikevlaError(f"report.tag={tag}: expected key:value (e.g. report.tag=demo:1)")
     return (key if "." in key else f"spikevla.{key}"), value
 
 

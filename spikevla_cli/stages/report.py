@@ -69,7 +69,7 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
         figures += plots.training_curves(store, out)
         figures += plots.trajectories(store, tables, out, int(rc.trajectories))
     title = "SpikeVLA report"
-    header = _header(cfg, store, tables)
+    header = _header(cfg, store, tables, paper)
     files = []
     if "md" in formats:
         body = [f"# {title}", "", *header, ""]
@@ -97,7 +97,7 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     return metrics
 
 
-def _header(cfg: DictConfig, store, tables) -> list[str]:
+def _header(cfg: DictConfig, store, tables, paper: bool) -> list[str]:
     missing: list[str] = []
     for t in tables:
         for reason in t.reasons:
@@ -109,8 +109,12 @@ def _header(cfg: DictConfig, store, tables) -> list[str]:
         f"{store.filters['tag']}; status: {store.filters['status']}).",
         "",
         "Rows are the latest matching run per method; (a), (b)... mark cells we cannot fill and say why. "
-        "Rows prefixed *paper:* are the paper's published numbers (source under each table), never ours. "
-        "OS/SR/SPL/nDTW in %, NE in m; the embedded benchmark is not R2R-CE, so its numbers are not comparable "
+        + (
+            "Rows prefixed *paper:* are the paper's published numbers (source under each table), never ours. "
+            if paper
+            else "The paper's published numbers are off (report.paper_values=off). "
+        )
+        + "OS/SR/SPL/nDTW in %, NE in m; the embedded benchmark is not R2R-CE, so its numbers are not comparable "
         "with the paper's R2R-CE rows, only laid out the same way.",
     ]
     if missing:

@@ -1,0 +1,13 @@
+# @package _global_
+# tab:table1 / tab:table2 layouts on the embedded benchmark: `spikevla eval embedded experiment=paper_tables12_embedded`
+# A multirun over the agents that exist (add agent=vla variants with `hydra.sweeper.params.agent=...`); one parent run.
+hydra:
+  mode: MULTIRUN
+  sweeper:
+    params:
+      agent: oracle,random,forward   # the privileged oracle bounds the benchmark, random/forward are the floor
+benchmark:
+  split: val_unseen
+tracking:
+  tags:
+    table: tables12_embedded
