@@ -1,4 +1,5 @@
-"""A Hydra multirun gives one MLflow parent run and one child per job, with the basic and joblib launchers."""
+"""A Hydra multirun gives one MLflow parent run and one child per job, with the basic, joblib and submitit_local
+launchers; a failed job's run is FAILED and the other jobs go on."""
 
 from __future__ import annotations
 
@@ -16,9 +17,19 @@ def _runs(uri: str) -> list:
     return client.search_runs([exp.experiment_id])
 
 
-@pytest.mark.parametrize(
-    "launcher", [[], ["hydra/launcher=joblib", "hydra.launcher.n_jobs=2"]], ids=["basic", "joblib"]
-)
+LAUNCHERS = [
+    pytest.param([], id="basic"),
+    pytest.param(["hydra/launcher=joblib", "hydra.launcher.n_jobs=2"], id="joblib"),
+    # each job is a fresh `python -m submitit` process (the SLURM code path, run locally): slow on 2 cores
+    pytest.param(
+        ["hydra/launcher=submitit_local", "hydra.launcher.timeout_min=10"],
+        id="submitit_local",
+        marks=pytest.mark.slow,
+    ),
+]
+
+
+@pytest.mark.parametrize("launcher", LAUNCHERS)
 def test_multirun_has_one_parent_and_a_child_per_job(
     launcher: list[str], cli_overrides: list[str], mlflow_uri: str
 ) -> None:
@@ -33,13 +44,21 @@ def test_multirun_has_one_parent_and_a_child_per_job(
     assert len({r.info.run_name for r in children}) == 2  # distinct names although every job has seed 0
 
 
+@pytest.mark.parametrize("launcher", LAUNCHERS)
 def test_failing_sweep_job_does_not_poison_the_sweep(
-    cli_overrides: list[str], mlflow_uri: str, capsys: pytest.CaptureFixture[str]
+    launcher: list[str],
+    cli_overrides: list[str],
+    mlflow_uri: str,
+    capsys: pytest.CaptureFixture[str],
+    tmp_path,
 ) -> None:
     # Job 0 has a bad percentile: one-line error, its run FAILED; job 1 still runs; the parent ends FAILED, exit 2.
-    code = run_cli(["convert", "-m", *SMOKE, "snn.percentile=120,99.0", *cli_overrides])
+    code = run_cli(["convert", "-m", *SMOKE, "snn.percentile=120,99.0", *launcher, *cli_overrides])
     assert code == 2
-    assert "snn.percentile=120" in capsys.readouterr().err
+    err = capsys.readouterr().err + "".join(p.read_text() for p in (tmp_path / "sweep").rglob("*.err"))
+    assert (
+        "snn.percentile=120" in err
+    )  # submitit jobs write their stderr to <sweep dir>/.submitit/<job>/*.err
     runs = _runs(mlflow_uri)
     status = {r.data.params.get("snn.percentile", "parent"): r.info.status for r in runs}
     assert status == {"120": "FAILED", "99.0": "FINISHED", "parent": "FAILED"}
