@@ -30,14 +30,16 @@ system-deps:
 # The VLA and Spike-L rows join when those stages land; until then the report says they are missing.
 DEMO_ID := $(shell date +%Y%m%d-%H%M%S)
 DEMO_OUT ?= outputs/demo/report
-# legged episodes (the Go2 walks each action at 50 Hz, the slowest part of the demo)
+# legged VLN episodes (the Go2 walks each action at 50 Hz in MuJoCo)
 DEMO_LEGGED_EPISODES ?= 12
+# Go2 tracking episodes per checkpoint (16 = the full `eval go2`; each is 20 s of 50 Hz control + a standing reference)
+DEMO_GO2_EPISODES ?= 8
 DEMO_TAG = ++tracking.tags.demo=$(DEMO_ID)
 demo:
 	$(BIN)/spikevla convert $(DEMO_TAG)
 	$(BIN)/spikevla eval embedded experiment=paper_tables12_embedded eval.progress=false $(DEMO_TAG)
 	$(BIN)/spikevla eval embedded experiment=paper_table3_legged hydra.sweeper.params.agent=oracle eval.episodes=$(DEMO_LEGGED_EPISODES) eval.progress=false $(DEMO_TAG)
-	$(BIN)/spikevla eval go2 experiment=paper_table4 $(DEMO_TAG)
+	$(BIN)/spikevla eval go2 experiment=paper_table4 eval.episodes=$(DEMO_GO2_EPISODES) eval.video=false $(DEMO_TAG)
 	$(BIN)/spikevla report report.tag=demo:$(DEMO_ID) report.out=$(DEMO_OUT)
 
 # A shared MLflow tracking server (sqlite backend + served artifact root) on loopback by default; point stages at it

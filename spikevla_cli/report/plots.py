@@ -109,7 +109,7 @@ def module_energy(store: RunStore, out: Path) -> list[Figure]:
     fig, axes = plt.subplots(1, len(bars), figsize=(3.2 * len(bars), 3.2), squeeze=False)
     for ax, (name, a, s, unit) in zip(axes[0], bars, strict=True):
         ax.bar(["ANN", "SNN"], [a, s], color=["tab:gray", "tab:orange"])
-        ax.set(title=name, ylabel=unit, yscale="log")
+        ax.set(title=name, ylabel=unit, ylim=(0, 1.15 * max(a, s)))  # linear: bar heights compare as ratios
         ax.text(1, s, f"{s / a:.2f}x", ha="center", va="bottom", fontsize=8)
     return [
         (_save(fig, out, "energy_modules.png"), "Energy per module, ANN vs SNN (ratio above the SNN bar)")

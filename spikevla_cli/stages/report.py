@@ -9,6 +9,7 @@ main table and the report's path.
 from __future__ import annotations
 
 import logging
+import os
 import time
 from pathlib import Path
 
@@ -46,6 +47,9 @@ def _list(value, key: str) -> list[str]:
 def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     """Write the report; returns counts (tables, filled cells, runs read)."""
     rc = cfg.report
+    os.environ.setdefault(
+        "MLFLOW_ENABLE_ARTIFACTS_PROGRESS_BAR", "false"
+    )  # one bar per downloaded plot otherwise
     paper = _paper_on(rc.paper_values)
     formats = _list(rc.formats, "report.formats")
     bad = [f for f in formats if f not in FORMATS]
@@ -89,7 +93,7 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
         tracker.log_artifact(out / name, "plots")
     tracker.set_tags({"spikevla.report_dir": out.resolve()})
     main = next(t for t in tables if t.key == str(rc.main))
-    print(render.markdown(main, paper), end="")
+    print(render.markdown(main, paper=False), end="")  # the paper's rows beside ours: in report.md
     print(f"report: {files[0].resolve()}" + "".join(f"\n        {f.resolve()}" for f in files[1:]))
     metrics = {"tables": float(len(tables)), "filled_cells": float(sum(t.filled for t in tables)),
                "runs_read": float(len(store.runs)), "figures": float(len(figures))}  # fmt: skip

@@ -53,7 +53,11 @@ def server(tmp_path: Path):
         yield uri
     finally:
         os.killpg(proc.pid, signal.SIGTERM)  # the server and its workers, started in their own session above
-        proc.wait(timeout=30)
+        try:
+            proc.wait(timeout=60)  # uvicorn workers finish their requests first; slow on a busy box
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(timeout=30)
         log.close()
 
 
