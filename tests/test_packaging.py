@@ -42,3 +42,4 @@ def test_wheel_contains_configs(tmp_path: Path) -> None:
             continue
         assert f"spikevla_cli/conf/{path.relative_to(REPO / 'conf').as_posix()}" in names
     assert "spikevla_cli/cli.py" in names
+    assert "spikevla_cli/report/paper_values.yaml" in names  # the paper values `spikevla report` reads
