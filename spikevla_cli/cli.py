@@ -7,24 +7,13 @@ Hydra owns the rest of argv, so ``-m`` sweeps, launchers, ``--cfg job``, ``--hel
 
 from __future__ import annotations
 
-import importlib
 import sys
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from collections.abc import Sequence
 
-CONFIG_PATH = "pkg://spikevla_cli.conf"
+# The registry points down at the stages package (Stage, load_task, the life cycle); stages never import cli.
+from spikevla_cli.stages import CONFIG_PATH, Stage, load_task
 
-
-@dataclass(frozen=True)
-class Stage:
-    """One command: ``name`` as typed, its primary config, its task ``"module:function"`` and a help line."""
-
-    name: str
-    config: str
-    task: str
-    help: str
-    overrides: tuple[str, ...] = ()
-
+__all__ = ["CONFIG_PATH", "STAGES", "Stage", "load_task", "main", "resolve"]
 
 # name -> Stage, or name -> {positional benchmark -> Stage} for commands like `spikevla eval r2r`.
 STAGES: dict[str, Stage | dict[str, Stage]] = {
@@ -36,6 +25,12 @@ STAGES: dict[str, Stage | dict[str, Stage]] = {
         "train_policy",
         "spikevla_cli.stages.train_policy:run",
         "Spike-A: PPO training of the population-coded spiking actor (Go2, MuJoCo)",
+    ),
+    "report": Stage(
+        "report",
+        "report",
+        "spikevla_cli.stages.report:run",
+        "MLflow runs -> the paper's tables + plots (report.md/.tex)",
     ),
     "eval": {
         "go2": Stage(
@@ -92,12 +87,6 @@ def resolve(argv: Sequence[str]) -> tuple[Stage, list[str]]:
     if rest[0] not in entry:
         _fail(f"unknown benchmark '{rest[0]}' for '{name}'; benchmarks: {names}")
     return entry[rest[0]], rest[1:]
-
-
-def load_task(stage: Stage) -> Callable:
-    """Import the stage's task function lazily, so `spikevla --help` stays fast and light."""
-    module, _, func = stage.task.partition(":")
-    return getattr(importlib.import_module(module), func)
 
 
 def main(argv: Sequence[str] | None = None) -> None:

@@ -55,3 +55,4 @@ def test_wheel_contains_configs(tmp_path: Path) -> None:
             continue
         assert f"spikevla_cli/conf/{path.relative_to(REPO / 'conf').as_posix()}" in names
     assert "spikevla_cli/cli.py" in names and "spikevla_cli/schema/__init__.py" in names
+    assert "spikevla_cli/report/paper_values.yaml" in names  # the paper values `spikevla report` reads
