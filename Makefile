@@ -40,13 +40,18 @@ test-slow:
 test-all:
 	$(BIN)/pytest -q
 
-# habitat-lab pins numpy==1.26.4 and gym<0.23.1, so its adapter tests run in their own venv (no habitat-sim:
-# habitat-lab's VLN task runs on the embedded simulator through the import shim, see docs/vln.md).
+# habitat-lab pins numpy==1.26.4 and gym<0.23.1, so backend=habitat lives in its own environment: the whole
+# package with its dependencies and the `habitat` extra, editable (one command; a conda env with habitat-sim
+# takes the same `pip install -e ".[habitat]"`). Without habitat-sim, habitat-lab's VLN task runs on the
+# embedded simulator through the import shim (docs/vln.md). The smoke run is the real CLI.
 test-habitat:
 	$(PYTHON) -m venv $(HABITAT_VENV)
 	$(HABITAT_VENV)/bin/pip install --quiet --upgrade pip
-	$(HABITAT_VENV)/bin/pip install --quiet "habitat-lab==0.3.320260507" mujoco scipy fastdtw tqdm pytest matplotlib imageio
-	$(HABITAT_VENV)/bin/pip install --quiet --no-deps -e .
+	$(HABITAT_VENV)/bin/pip install --quiet $(PIP_TORCH_FLAGS) "$(TORCH_SPEC)"
+	$(HABITAT_VENV)/bin/pip install --quiet -e ".[habitat,dev]"
+	$(HABITAT_VENV)/bin/spikevla eval embedded backend=habitat backend.simulator=EmbeddedSim-v0 agent=oracle \
+		eval.episodes=2 eval.progress=false tracking.uri=sqlite:///$(HABITAT_VENV)/mlruns.db \
+		hydra.run.dir=$(HABITAT_VENV)/smoke eval.resume=false
 	$(HABITAT_VENV)/bin/python -m pytest -q -p no:cacheprovider tests/vln/test_habitat.py
 
 lint:

@@ -2,11 +2,13 @@
 
     MUJOCO_GL=osmesa python scripts/bench_vln.py                 # discrete mode, 20 val_unseen episodes
     MUJOCO_GL=egl python scripts/bench_vln.py --episodes 60 --width 224 --height 224 --json
-    MENAGERIE_ROOT=../shared/menagerie python scripts/bench_vln.py --legged --episodes 5   # Go2 walks each action
+    python scripts/bench_vln.py --repeats 3 --json              # spread over 3 runs (the machine may be busy)
+    MENAGERIE_ROOT=/path/to/mujoco_menagerie python scripts/bench_vln.py --legged --episodes 5   # Go2 walks
 
 Prints a table (steps/s, ms per step, render / simulation / metrics+agent shares of the wall time) and with
-``--json`` one JSON line last with at least ``steps_per_s``. Scene loading (grid build) is excluded from the
-step loop (``setup_s``); the geodesic field per goal is simulation time.
+``--json`` one JSON line last with at least ``steps_per_s`` (the median of ``--repeats`` runs, each run's value
+in ``steps_per_s_runs``) and the load average while it ran. Scene loading (visibility graphs, GL contexts) is
+excluded from the step loop (``setup_s``); the geodesic per goal and per step is simulation time.
 """
 
 from __future__ import annotations
@@ -24,8 +26,8 @@ os.environ.setdefault("MUJOCO_GL", "osmesa")
 
 from spikevla_cli.agents.baselines import OracleAgent  # noqa: E402
 from spikevla_cli.vln.dataset import load_r2r  # noqa: E402
+from spikevla_cli.vln.embedded.sim import DiscreteSim, SimConfig  # noqa: E402
 from spikevla_cli.vln.evaluator import run_episode  # noqa: E402
-from spikevla_cli.vln.sim import DiscreteSim, SimConfig  # noqa: E402
 
 
 def main() -> None:
@@ -38,6 +40,7 @@ def main() -> None:
     ap.add_argument("--hfov", type=float, default=90.0)
     ap.add_argument("--no-render", action="store_true")
     ap.add_argument("--legged", action="store_true", help="backend.mode=legged (conf/backend/embedded.yaml)")
+    ap.add_argument("--repeats", type=int, default=1, help="timed runs over the same episodes")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
     eps, _ = load_r2r(args.data_dir, args.split)
@@ -47,33 +50,39 @@ def main() -> None:
     if args.legged:
         from omegaconf import OmegaConf
 
-        from spikevla_cli.vln.legged import LeggedSim
+        from spikevla_cli.stages.eval_vln import legged_controller
+        from spikevla_cli.vln.embedded.legged import LeggedSim
 
-        sim = LeggedSim(
-            args.data_dir / "scenes", cfg, OmegaConf.load(ROOT / "conf/backend/embedded.yaml").legged
-        )
+        legged = OmegaConf.load(ROOT / "conf/backend/embedded.yaml").legged
+        legged.checkpoint = str(ROOT / legged.checkpoint)
+        sim = LeggedSim(args.data_dir / "scenes", cfg, legged, legged_controller(legged))
     else:
         sim = DiscreteSim(args.data_dir / "scenes", cfg)
-        for sid in dict.fromkeys(
-            e.scene_id for e in eps
-        ):  # build grids and GL contexts outside the timed loop
+        for sid in dict.fromkeys(e.scene_id for e in eps):  # graphs and GL contexts outside the timed loop
             scene = sim.load_scene(sid)
             if cfg.render:
-                scene.render(scene.grid.centers[0, 0], 0.0, cfg.sensor_height)
+                scene.render(scene.graph.nodes[0], 0.0, cfg.sensor_height)
     setup = time.perf_counter() - t0
-    sim.timers = {"render": 0.0, "sim": 0.0}
-    steps, t0 = 0, time.perf_counter()
-    succ = sim_s = 0.0
-    for ep in eps:
-        rec = run_episode(sim, OracleAgent(), ep, 500, {})
-        steps += rec["steps"]
-        succ += rec["success"]
-        sim_s += rec.get("sim_time_s", 0.0)
-    wall = time.perf_counter() - t0
+    runs = []
+    load0 = os.getloadavg()[0]
+    for _ in range(max(1, args.repeats)):
+        sim.timers = {"render": 0.0, "sim": 0.0}
+        steps, t0 = 0, time.perf_counter()
+        succ = sim_s = 0.0
+        for ep in eps:
+            rec = run_episode(sim, OracleAgent(), ep, 500, {})
+            steps += rec["steps"]
+            succ += rec["success"]
+            sim_s += rec.get("sim_time_s", 0.0)
+        wall = time.perf_counter() - t0
+        runs.append((steps / wall, wall, dict(sim.timers), steps, succ, sim_s))
     sim.close()  # free GL contexts before interpreter shutdown
-    render, simt = sim.timers["render"], sim.timers["sim"]
+    med = sorted(runs, key=lambda r: r[0])[len(runs) // 2]
+    sps, wall, timers, steps, succ, sim_s = med
+    render, simt = timers["render"], timers["sim"]
     row = {
-        "steps_per_s": steps / wall,
+        "steps_per_s": sps,
+        "steps_per_s_runs": [round(r[0], 1) for r in runs],
         "ms_per_step": 1000 * wall / steps,
         "render_share": render / wall,
         "sim_share": simt / wall,
@@ -86,6 +95,7 @@ def main() -> None:
         "resolution": f"{args.width}x{args.height}",
         "mujoco_gl": os.environ.get("MUJOCO_GL"),
         "mode": "legged" if args.legged else "discrete",
+        "loadavg_1min": [round(load0, 2), round(os.getloadavg()[0], 2)],
     }
     if args.legged:  # simulated seconds per wall second (the Go2 walks 0.5 s per action)
         row["real_time_factor"] = sim_s / wall

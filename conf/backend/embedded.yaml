@@ -2,8 +2,8 @@
 name: embedded
 mode: discrete                 # discrete: VLN-CE teleport actions; legged: the Go2 walks each action in MuJoCo
 render: true                   # egocentric RGB (MUJOCO_GL=osmesa|egl); false: blind agents only
-grid_resolution: 0.05          # m per geodesic-grid cell (16-connected: <= 2.7% over-estimate)
 shortest_path_sensor: true     # privileged oracle action observation (what agent=oracle reads)
+stop_radius: 0.5               # m, the oracle sensor says STOP within this geodesic distance (VLN-CE SHORTEST_PATH_SENSOR.GOAL_RADIUS)
 legged:                        # backend.mode=legged: NaVILA-Bench's action -> velocity mapping
   controller: auto             # auto: the Spike-A checkpoint if the file exists, else scripted | spike_a | scripted
   checkpoint: data/checkpoints/spike_a_go2_flat.pt
@@ -11,7 +11,7 @@ legged:                        # backend.mode=legged: NaVILA-Bench's action -> v
   turn_rate: 0.5235987755982988   # rad/s = pi/6, NaVILA-Bench
   settle_steps: 25             # zero-command 50 Hz control steps before each episode (NaVILA-Bench warms up 100)
   camera_pos: [0.3, 0.0, 0.08] # m, egocentric camera on the trunk (front, above the head), looking forward
-  stop_radius: 0.4             # m, the oracle sensor says STOP within this geodesic distance (walking is imprecise)
+  stop_radius: 0.5             # m, the oracle sensor's STOP distance when walking (VLN-CE's 0.5 m)
   plan_margin: 0.2             # m, the oracle plans on a grid inflated by radius + this (Go2 feet reach ~0.24 m)
   fall_height: 0.15            # m; trunk below this (or tilted > fall_tilt) = a fall, episode ends
   fall_tilt: 1.0               # rad

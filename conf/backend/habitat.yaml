@@ -4,6 +4,5 @@ mode: discrete
 config: benchmark/nav/vln_r2r.yaml   # habitat-lab benchmark config the task starts from
 simulator: Sim-v0                    # habitat-sim; EmbeddedSim-v0 = the embedded simulator under habitat-lab
 render: true
-grid_resolution: 0.05                # EmbeddedSim-v0 only
 shortest_path_sensor: true           # VLN-CE ShortestPathSensor (oracle action)
 overrides: []                        # extra habitat-lab Hydra overrides, e.g. ["habitat.seed=1"]

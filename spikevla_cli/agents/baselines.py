@@ -11,9 +11,8 @@ import zlib
 import numpy as np
 
 from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.vln.actions import FORWARD, STOP  # noqa: E402 - 0 STOP, 1 FORWARD, 2 LEFT, 3 RIGHT
 from spikevla_cli.vln.dataset import VLNEpisode
-
-STOP, FORWARD, LEFT, RIGHT = 0, 1, 2, 3
 
 
 class OracleAgent:

@@ -24,7 +24,7 @@ PER_EPISODE = ("ne", "success", "spl", "ndtw", "path_length", "steps")
 
 
 def _houses(records: list[dict], scenes_dir) -> dict:
-    from spikevla_cli.vln.house import House
+    from spikevla_cli.vln.embedded.house import House
 
     out = {}
     for rec in records:
@@ -43,12 +43,62 @@ def _signature(cfg: DictConfig) -> dict:
     return {"agent": c["agent"], "benchmark": bench, "backend": backend, "metrics": c["metrics"]}
 
 
+def legged_controller(legged: DictConfig):
+    """The legged backend's locomotion controller from ``backend.legged``: a trained policy checkpoint
+    (Spike-A or ANN actor, rebuilt by models.policy_io) or the scripted trot.
+
+    ``controller``: spike_a (needs the checkpoint) | scripted | auto (spike_a when the checkpoint file exists).
+    """
+    from pathlib import Path
+
+    from spikevla_cli.errors import SpikevlaError
+    from spikevla_cli.vln.benchmark import resolve_path
+    from spikevla_cli.vln.embedded.locomotion import SpikeAController, TrotController
+
+    kind, ckpt = str(legged.controller), legged.get("checkpoint")
+    path = resolve_path(ckpt) if ckpt else None
+    if legged.get("torch_threads"):  # a 50 Hz policy on a small MLP: extra intra-op threads only contend
+        import torch
+
+        torch.set_num_threads(int(legged.torch_threads))
+    if kind == "auto":
+        kind = "spike_a" if path is not None and Path(path).is_file() else "scripted"
+    if kind == "scripted":
+        return TrotController()
+    if kind != "spike_a":
+        raise SpikevlaError(f"backend.legged.controller={kind}: choose auto, spike_a or scripted")
+    if path is None or not Path(path).is_file():
+        raise SpikevlaError(f"backend.legged.checkpoint={ckpt}: file not found (controller=spike_a)")
+    import torch
+    from tensordict import TensorDict
+
+    from spikevla_cli.envs import go2_constants as C
+    from spikevla_cli.models.policy_io import build_actor
+    from spikevla_cli.stages.train_policy import load_checkpoint
+
+    state = load_checkpoint(str(path))
+
+    class _Shapes:  # what build_actor reads from an env: observation shapes and the action count
+        num_actions = C.NUM_JOINTS
+
+        @staticmethod
+        def get_observations():
+            return TensorDict({"actor": torch.zeros(1, C.ACTOR_OBS_DIM),
+                               "critic": torch.zeros(1, C.CRITIC_OBS_DIM)}, batch_size=[1])  # fmt: skip
+
+    actor = build_actor(state, _Shapes(), f"backend.legged.checkpoint={ckpt}")
+    return SpikeAController(actor, state["infos"]["spikevla"])
+
+
 def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     bench = load_benchmark(cfg.benchmark)
     episodes, scenes_dir = select(bench.episodes, cfg.eval.episodes), bench.scenes_dir
     metrics_kw = metrics_kwargs(cfg)
     agent = build_agent(cfg.agent)
-    env = make_env(cfg, bench, episodes)
+    if hasattr(agent, "prepare"):  # agents that learn from the train split (blind_prior)
+        agent.prepare(bench.data_dir, bench.scenes_dir)
+    legged = str(cfg.backend.get("mode", "discrete")) == "legged"
+    env = make_env(cfg, bench, episodes, legged_controller(cfg.backend.legged) if legged else None)
     out = tracker.output_dir / "episodes.jsonl"
     try:
         records, videos = evaluate(

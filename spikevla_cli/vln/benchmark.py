@@ -3,7 +3,8 @@
 Relative paths in the config resolve against the working directory first, then the project root (so
 ``spikevla eval embedded`` finds the committed ``data/vln/embedded`` from anywhere inside a clone). If the embedded
 benchmark is missing altogether (an installed package without the repo) it is generated into
-``~/.cache/spikevla/vln/<version>`` on first use (deterministic, ~10 s).
+``~/.cache/spikevla/vln/<version>`` on first use (deterministic, about a minute per split); a user's
+``benchmark.data_dir`` is used or refused, never replaced (:func:`embedded_data_dir`).
 """
 
 from __future__ import annotations
@@ -30,17 +31,46 @@ def resolve_path(p: str | Path) -> Path:
     return PROJECT_ROOT / p if (PROJECT_ROOT / p).exists() else p
 
 
-def embedded_data_dir(bench: DictConfig) -> Path:
-    """The embedded benchmark directory, generated into the user cache when absent."""
-    from spikevla_cli.vln.embedded import VERSION, EmbeddedSpec, generate
+DEFAULT_EMBEDDED = "data/vln/embedded"
 
+
+def embedded_data_dir(bench: DictConfig, split: str) -> Path:
+    """The embedded benchmark directory for ``benchmark.version``: the user's, or generated into the cache.
+
+    * ``data_dir`` with a ``VERSION`` file: used when it names ``benchmark.version``, refused otherwise.
+    * ``data_dir`` without ``VERSION`` (a user's own R2R-CE-layout folder): used as is when it holds the split,
+      refused otherwise; never replaced by generated data.
+    * the default ``data/vln/embedded`` missing altogether (an installed package without the repo): the
+      benchmark is generated into ``~/.cache/spikevla/vln/<version>`` on first use (deterministic).
+    """
+    from spikevla_cli.vln.embedded.generate import VERSION, EmbeddedSpec, generate
+
+    want = str(bench.get("version") or VERSION)
     d = resolve_path(bench.data_dir)
     if (d / "VERSION").is_file():
+        have = (d / "VERSION").read_text().strip()
+        if have != want:
+            raise SpikevlaError(
+                f"benchmark.data_dir={bench.data_dir}: holds {have}, benchmark.version={want} "
+                f"(regenerate: python scripts/gen_embedded_vln.py --out {bench.data_dir})"
+            )
         return d
+    if d.is_dir():
+        if not (d / split / f"{split}.json.gz").is_file():
+            raise SpikevlaError(
+                f"benchmark.data_dir={bench.data_dir}: no VERSION file and no {split}/{split}.json.gz "
+                "(not an embedded benchmark or R2R-CE folder)"
+            )
+        log.info("benchmark.data_dir=%s has no VERSION file: using it as an R2R-CE folder", d)
+        return d
+    if str(bench.data_dir) != DEFAULT_EMBEDDED:
+        raise SpikevlaError(f"benchmark.data_dir={bench.data_dir}: directory not found")
+    if want != VERSION:
+        raise SpikevlaError(f"benchmark.version={want}: this release generates {VERSION} only")
     cache = Path("~/.cache/spikevla/vln").expanduser() / VERSION
-    if not (cache / "VERSION").is_file():
-        log.info("embedded benchmark not found at %s: generating it into %s", d, cache)
-        generate(cache, EmbeddedSpec(**OmegaConf.to_container(bench.generate, resolve=True)))
+    if not (cache / split / f"{split}.json.gz").is_file():
+        log.info("embedded benchmark not found at %s: generating %s into %s", d, split, cache)
+        generate(cache, EmbeddedSpec(**OmegaConf.to_container(bench.generate, resolve=True)), splits=(split,))
     return cache
 
 
@@ -56,7 +86,7 @@ def load_benchmark(bench: DictConfig) -> Benchmark:
     split = str(bench.split)
     if split not in SPLITS:
         raise SpikevlaError(f"benchmark.split={split}: unknown split (choose from {', '.join(SPLITS)})")
-    data_dir = embedded_data_dir(bench) if bench.name == "embedded" else resolve_path(bench.data_dir)
+    data_dir = embedded_data_dir(bench, split) if bench.name == "embedded" else resolve_path(bench.data_dir)
     fmt = str(bench.format)
     if fmt == "r2r":
         episodes, _ = load_r2r(data_dir, split)
@@ -80,7 +110,7 @@ def select(episodes: list[VLNEpisode], limit: Any) -> list[VLNEpisode]:
 
 
 def sim_config(cfg: DictConfig):
-    from spikevla_cli.vln.sim import SimConfig
+    from spikevla_cli.vln.embedded.sim import SimConfig
 
     task, be = cfg.benchmark.task, cfg.backend
     return SimConfig(
@@ -93,32 +123,37 @@ def sim_config(cfg: DictConfig):
         hfov=float(task.rgb.hfov),
         allow_sliding=bool(task.allow_sliding),
         render=bool(be.get("render", True)),
-        grid_resolution=float(be.get("grid_resolution", 0.05)),
         shortest_path_sensor=bool(be.get("shortest_path_sensor", True)),
+        stop_radius=float(be.get("stop_radius", 0.5)),
     )
 
 
-def make_env(cfg: DictConfig, bench: Benchmark, episodes: list[VLNEpisode] | None = None):
-    """The backend named by ``backend.name`` (embedded | habitat) in ``backend.mode`` (discrete | legged)."""
+def make_env(cfg: DictConfig, bench: Benchmark, episodes: list[VLNEpisode] | None = None, controller=None):
+    """The backend named by ``backend.name`` (embedded | habitat) in ``backend.mode`` (discrete | legged).
+
+    ``controller``: the legged mode's locomotion controller (built by the stage from backend.legged).
+    """
     scenes_dir = bench.scenes_dir
     be = cfg.backend
     name, mode = str(be.name), str(be.get("mode", "discrete"))
     if name == "embedded":
         if mode == "discrete":
-            from spikevla_cli.vln.sim import DiscreteSim
+            from spikevla_cli.vln.embedded.sim import DiscreteSim
 
             return DiscreteSim(scenes_dir, sim_config(cfg))
         if mode == "legged":
-            from spikevla_cli.vln.legged import LeggedSim
+            from spikevla_cli.vln.embedded.legged import LeggedSim
 
-            return LeggedSim(scenes_dir, sim_config(cfg), be.legged)
+            if controller is None:
+                raise SpikevlaError("backend.mode=legged: no locomotion controller was built")
+            return LeggedSim(scenes_dir, sim_config(cfg), be.legged, controller)
         raise SpikevlaError(f"backend.mode={mode}: choose discrete or legged")
     if name == "habitat":
         if mode != "discrete":
             raise SpikevlaError(
                 f"backend.mode={mode}: the habitat backend is discrete only (legged: backend=embedded)"
             )
-        from spikevla_cli.vln.habitat_adapter import HabitatEnv
+        from spikevla_cli.vln.habitat.adapter import HabitatEnv
 
         return HabitatEnv(cfg, scenes_dir, episodes or bench.episodes, bench.data_dir)
     raise SpikevlaError(f"backend={name}: choose embedded or habitat")

@@ -147,6 +147,25 @@ def _attach_gt(episodes: list[VLNEpisode], gt: Any, gt_path: Path) -> None:
         ep.gt_actions = list(g.get("actions", []))
 
 
+def inside_root(root: str | Path, rel: str, key: str) -> Path:
+    """``root / rel``, refused with a one-line error when ``rel`` is absolute or climbs out of ``root`` (``..``)."""
+    root_r = Path(root).resolve()
+    path = (root_r / rel).resolve()
+    if Path(rel).is_absolute() or not path.is_relative_to(root_r):
+        raise SpikevlaError(f"{key}: path escapes its root {root} (absolute or '..' paths are refused)")
+    return path
+
+
+def unique_ids(episodes: list[VLNEpisode], where: str) -> list[VLNEpisode]:
+    """Refuse a dataset with a repeated ``episode_id`` (gt files and resumed evaluations are keyed by it)."""
+    seen: set[str] = set()
+    for e in episodes:
+        if e.episode_id in seen:
+            raise SpikevlaError(f"{where}: duplicate episode_id {e.episode_id}")
+        seen.add(e.episode_id)
+    return episodes
+
+
 def split_dir(data_dir: str | Path, split: str) -> Path:
     data_dir = Path(data_dir)
     if not data_dir.is_dir():
@@ -167,7 +186,7 @@ def load_r2r(data_dir: str | Path, split: str) -> tuple[list[VLNEpisode], list[s
     obj = _read_gz_json(path)
     if not isinstance(obj, dict) or not isinstance(obj.get("episodes"), list):
         raise SpikevlaError(f"{path}: top level must be {{'episodes': [...], 'instruction_vocab': ...}}")
-    eps = [parse_episode(r, str(path)) for r in obj["episodes"]]
+    eps = unique_ids([parse_episode(r, str(path)) for r in obj["episodes"]], str(path))
     vocab = (obj.get("instruction_vocab") or {}).get("word_list", [])
     gt_path = d / f"{split}_gt.json.gz"
     if gt_path.is_file():
@@ -198,7 +217,7 @@ def load_rxr(
         if gt_path.is_file():
             _attach_gt(eps, _read_gz_json(gt_path), gt_path)
         out += eps
-    return out
+    return unique_ids(out, f"{d} ({', '.join(roles)})")
 
 
 def gt_record(ep: VLNEpisode) -> dict[str, Any]:

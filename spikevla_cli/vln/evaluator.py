@@ -50,25 +50,50 @@ class Agent(Protocol):
 
 
 def read_done(path: Path) -> dict[str, dict]:
-    """Complete records of a JSONL keyed by episode_id; a torn final line is cut off the file."""
+    """Complete records of a JSONL keyed by episode_id; a torn final line (kill -9 mid-write) is cut off.
+
+    A broken line anywhere else is not a torn write but a damaged file: refused with a one-line error instead
+    of silently dropping the episodes after it.
+    """
     done: dict[str, dict] = {}
     if not path.is_file():
         return done
     raw = path.read_bytes()
+    lines = raw.splitlines(keepends=True)
     good_end = 0
-    for line in raw.splitlines(keepends=True):
-        if not line.endswith(b"\n"):
-            break
+    for k, line in enumerate(lines):
+        last = k == len(lines) - 1
         try:
-            rec = json.loads(line)
-        except json.JSONDecodeError:
-            break
+            rec = json.loads(line) if line.endswith(b"\n") else None
+        except (json.JSONDecodeError, UnicodeDecodeError):
+            rec = None
+        if rec is None:
+            if last:
+                break
+            raise SpikevlaError(
+                f"eval.resume=true: {path} line {k + 1} is not a JSON record (damaged file; "
+                "repair it, or use another hydra.run.dir or eval.resume=false)"
+            )
+        if not isinstance(rec, dict) or "episode_id" not in rec:
+            raise SpikevlaError(f"eval.resume=true: {path} line {k + 1} has no episode_id")
         done[str(rec["episode_id"])] = rec
         good_end += len(line)
     if good_end != len(raw):
         with open(path, "r+b") as f:
             f.truncate(good_end)
     return done
+
+
+def _read_meta(meta: Path) -> dict:
+    try:
+        old = json.loads(meta.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError, OSError) as e:
+        raise SpikevlaError(
+            f"eval.resume=true: {meta} is not valid JSON ({type(e).__name__}); delete it or use eval.resume=false"
+        ) from e
+    if not isinstance(old, dict):
+        raise SpikevlaError(f"eval.resume=true: {meta} must hold a JSON object")
+    return old
 
 
 def _finite(x: Any) -> Any:
@@ -138,8 +163,8 @@ def evaluate(
         meta.unlink(missing_ok=True)
     if signature is not None:
         sig = json.loads(json.dumps(signature, default=str))
-        if meta.is_file() and out_path.is_file() and json.loads(meta.read_text()) != sig:
-            old = json.loads(meta.read_text())
+        old = _read_meta(meta) if meta.is_file() and out_path.is_file() else sig
+        if old != sig:
             diff = sorted(k for k in set(sig) | set(old) if sig.get(k) != old.get(k))
             raise SpikevlaError(
                 f"eval.resume=true: {out_path} holds episodes of a different evaluation (differs in "

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from spikevla_cli.vln.house import House
+from spikevla_cli.vln.embedded.house import House
 
 
 def plot_episode(ax, house: House | None, rec: dict, success_distance: float = 3.0) -> None:
@@ -22,7 +22,7 @@ def plot_episode(ax, house: House | None, rec: dict, success_distance: float = 3
                 patch = mpatches.Circle(o.center, o.size[0], color=o.rgb, lw=0)
             ax.add_patch(patch)
         for r in house.rooms:
-            ax.text((r.bounds[0] + r.bounds[2]) / 2, (r.bounds[1] + r.bounds[3]) / 2, r.name, fontsize=5,
+            ax.text((r.bounds[0] + r.bounds[2]) / 2, (r.bounds[1] + r.bounds[3]) / 2, r.kind, fontsize=5,
                     ha="center", va="center", color="0.4")  # fmt: skip
     ref = np.asarray(rec.get("reference_locations") or np.zeros((0, 3)), dtype=float).reshape(-1, 3)
     path = np.asarray(rec["agent_path"], dtype=float).reshape(-1, 3)

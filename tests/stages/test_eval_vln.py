@@ -78,19 +78,21 @@ def test_rxr_format_runs_on_the_embedded_backend(cli_overrides, tmp_path: Path) 
     assert len((tmp_path / "run" / "episodes.jsonl").read_text().splitlines()) == 2  # en-US + en-IN only
 
 
+@pytest.mark.slow
 def test_done_when_oracle_vs_baselines_on_val_unseen(cli_overrides, tmp_path: Path, mlflow_uri: str) -> None:
-    """Issue #4 Done-when: oracle SR >= 0.95, SPL >= 0.9, nDTW >= 0.8 on >= 50 val_unseen episodes; baselines far below."""
+    """Oracle SR >= 0.98, SPL >= 0.95 on 50 val_unseen episodes (issue 7); baselines and the blind prior far
+    below (the whole split: scripts/audit_embedded_vln.py)."""
     results = {}
-    for agent in ("oracle", "forward", "random"):
+    for agent in ("oracle", "forward", "random", "blind_prior"):
         over = [f"tracking.uri={mlflow_uri}", f"hydra.run.dir={tmp_path / agent}"]
         assert run_cli(["eval", "embedded", f"agent={agent}", "backend.render=false", "eval.plot_episodes=0",
-                        "eval.progress=false", *over]) == 0  # fmt: skip
+                        "eval.episodes=50", "eval.progress=false", *over]) == 0  # fmt: skip
         results[agent] = json.loads((tmp_path / agent / f"stats_{agent}_val_unseen.json").read_text())
     o = results["oracle"]
-    assert o["episodes"] >= 50 and o["sr"] >= 0.95 and o["spl"] >= 0.9 and o["ndtw"] >= 0.8
-    for b in ("forward", "random"):
-        assert results[b]["sr"] < 0.3 * o["sr"] and results[b]["spl"] < 0.3 * o["spl"]
-        assert results[b]["ndtw"] < o["ndtw"] - 0.3
+    assert o["episodes"] == 50 and o["sr"] >= 0.98 and o["spl"] >= 0.95 and o["ndtw"] >= 0.8
+    for b in ("forward", "random", "blind_prior"):
+        assert results[b]["sr"] <= 0.2 and results[b]["spl"] < 0.3 * o["spl"]
+        assert results[b]["ndtw"] < o["ndtw"] - 0.2
 
 
 def test_eval_embedded_legged_cli(cli_overrides, tmp_path: Path, mlflow_uri: str) -> None:

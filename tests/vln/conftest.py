@@ -1,4 +1,4 @@
-"""Shared fixtures: a tiny generated benchmark (2 train houses, 1 unseen) in a session tmp dir."""
+"""Shared fixtures: a tiny generated benchmark (1 train house, 1 unseen house) in a session tmp dir."""
 
 from __future__ import annotations
 
@@ -6,10 +6,10 @@ from pathlib import Path
 
 import pytest
 
-from spikevla_cli.vln.embedded import EmbeddedSpec, generate
+from spikevla_cli.vln.embedded.generate import EmbeddedSpec, generate
 
 TINY = EmbeddedSpec(
-    train_houses=2, unseen_houses=1, train_per_house=2, val_seen_per_house=1, val_unseen_per_house=4
+    train_houses=1, unseen_houses=1, train_per_house=3, val_seen_per_house=1, val_unseen_per_house=3
 )
 
 

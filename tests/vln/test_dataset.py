@@ -88,3 +88,24 @@ def test_malformed_files_name_file_and_episode(tmp_path: Path) -> None:
     del bad["goals"]
     with pytest.raises(SpikevlaError, match=r"episode 42: missing field 'goals'"):
         parse_episode(bad, "f.json.gz")
+
+
+def test_duplicate_episode_ids_are_refused(tmp_path: Path) -> None:
+    eps = _eps(3)
+    eps[2].episode_id = eps[0].episode_id
+    write_r2r(tmp_path, "val_unseen", eps, ["<PAD>"])
+    with pytest.raises(SpikevlaError, match=r"val_unseen.json.gz: duplicate episode_id 0$"):
+        load_r2r(tmp_path, "val_unseen")
+    write_rxr(tmp_path, "val_seen", "guide", _eps(2))
+    write_rxr(tmp_path, "val_seen", "follower", _eps(2))  # the same ids under both roles
+    with pytest.raises(SpikevlaError, match="duplicate episode_id 0"):
+        load_rxr(tmp_path, "val_seen", ["guide", "follower"], [])
+
+
+def test_paths_that_escape_their_root_are_refused(tmp_path: Path) -> None:
+    from spikevla_cli.vln.dataset import inside_root
+
+    assert inside_root(tmp_path, "a/b.xml", "k") == (tmp_path / "a" / "b.xml").resolve()
+    for bad in ("../x.xml", "a/../../x.xml", "/etc/passwd"):
+        with pytest.raises(SpikevlaError, match=r"^scene_id=.*: path escapes its root"):
+            inside_root(tmp_path, bad, f"scene_id={bad}")

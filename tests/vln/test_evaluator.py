@@ -14,8 +14,8 @@ import pytest
 
 from spikevla_cli.agents.baselines import OracleAgent, RandomAgent
 from spikevla_cli.vln.dataset import load_r2r
+from spikevla_cli.vln.embedded.sim import DiscreteSim, SimConfig
 from spikevla_cli.vln.evaluator import evaluate, read_done
-from spikevla_cli.vln.sim import DiscreteSim, SimConfig
 
 REQUIRED = {"episode_id", "agent_path", "actions", "ne", "oracle_success", "success", "spl", "ndtw", "sdtw",
             "path_length", "steps", "geodesic_distance", "reference_locations"}  # fmt: skip
@@ -63,7 +63,7 @@ import sys, time
 from spikevla_cli.agents.baselines import OracleAgent
 from spikevla_cli.vln.dataset import load_r2r
 from spikevla_cli.vln.evaluator import evaluate
-from spikevla_cli.vln.sim import DiscreteSim, SimConfig
+from spikevla_cli.vln.embedded.sim import DiscreteSim, SimConfig
 eps, _ = load_r2r(sys.argv[1], "train")
 class Slow(OracleAgent):
     def act(self, obs):
@@ -103,3 +103,24 @@ def test_resuming_a_different_evaluation_is_refused(tiny_bench: Path, tmp_path: 
         sim, RandomAgent(), eps[:1], out, resume=False, progress=False, signature={"agent": "random"}
     )
     assert len(out.read_text().splitlines()) == 1
+
+
+def test_a_damaged_jsonl_or_meta_file_is_a_one_line_error(tiny_bench: Path, tmp_path: Path) -> None:
+    from spikevla_cli.errors import SpikevlaError
+
+    eps, sim = _setup(tiny_bench)
+    out = tmp_path / "e.jsonl"
+    evaluate(sim, OracleAgent(), eps[:2], out, progress=False, signature={"agent": "oracle"})
+    good = out.read_text().splitlines(keepends=True)
+    out.write_text("not json\n" + good[1])  # a broken line that is not the torn last one
+    with pytest.raises(SpikevlaError, match=r"e.jsonl line 1 is not a JSON record"):
+        evaluate(sim, OracleAgent(), eps, out, progress=False, signature={"agent": "oracle"})
+    assert out.read_text() == "not json\n" + good[1]  # nothing was cut away
+    out.write_text('{"no_id": 1}\n')
+    with pytest.raises(SpikevlaError, match="line 1 has no episode_id"):
+        read_done(out)
+    out.write_text("".join(good))
+    meta = out.with_name(out.name + ".meta.json")
+    meta.write_text("{broken")
+    with pytest.raises(SpikevlaError, match=r"meta.json is not valid JSON"):
+        evaluate(sim, OracleAgent(), eps, out, progress=False, signature={"agent": "oracle"})

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from hydra import compose, initialize_config_module
+from hydra import compose, initialize_config_dir, initialize_config_module
 from hydra.core.global_hydra import GlobalHydra
 
 from spikevla_cli.agents.baselines import OracleAgent, RandomAgent
@@ -26,9 +26,15 @@ needs_habitat = pytest.mark.skipif(not HAS_HABITAT, reason="habitat-lab not inst
 
 
 def _cfg(bench: Path, *extra: str):
+    """The stage's config; from the checkout's conf/ when spikevla_cli.conf is not importable (a non-editable
+    install shadowed by this source tree, where conf/ sits beside the package)."""
     GlobalHydra.instance().clear()
+    overrides = [f"benchmark.data_dir={bench}", "backend=habitat", *extra]
+    if importlib.util.find_spec("spikevla_cli.conf") is None:
+        with initialize_config_dir(str(Path(__file__).resolve().parents[2] / "conf"), version_base="1.3"):
+            return compose("eval_vln", overrides=overrides)
     with initialize_config_module("spikevla_cli.conf", version_base="1.3"):
-        return compose("eval_vln", overrides=[f"benchmark.data_dir={bench}", "backend=habitat", *extra])
+        return compose("eval_vln", overrides=overrides)
 
 
 @pytest.mark.skipif(HAS_HABITAT, reason="habitat-lab is installed here")
@@ -42,12 +48,12 @@ def test_without_habitat_lab_the_backend_says_so_in_one_line(tiny_bench: Path, s
 
 @needs_habitat
 def test_shim_imports_habitat_without_habitat_sim() -> None:
-    from spikevla_cli.vln.habitat_shim import has_habitat_sim, import_habitat
+    from spikevla_cli.vln.habitat.shim import has_habitat_sim, import_habitat
 
     import_habitat()
     from habitat.core.registry import registry
 
-    import spikevla_cli.vln.habitat_ext  # noqa: F401 - registers our parts
+    import spikevla_cli.vln.habitat.ext  # noqa: F401 - registers our parts
 
     assert registry.get_task("VLN-v0") is not None and registry.get_dataset("R2RVLN-v1") is not None
     assert (

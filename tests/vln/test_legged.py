@@ -10,22 +10,30 @@ import pytest
 from omegaconf import OmegaConf
 
 from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.stages.eval_vln import legged_controller
 from spikevla_cli.vln.benchmark import PROJECT_ROOT
 from spikevla_cli.vln.dataset import load_r2r, parse_episode
-from spikevla_cli.vln.embedded import write_scene
+from spikevla_cli.vln.embedded.generate import write_scene
+from spikevla_cli.vln.embedded.house import House, Obstacle, Room
+from spikevla_cli.vln.embedded.legged import LeggedSim
+from spikevla_cli.vln.embedded.locomotion import RobotState, SpikeAController, TrotController
+from spikevla_cli.vln.embedded.sim import SimConfig
 from spikevla_cli.vln.evaluator import run_episode
 from spikevla_cli.vln.frames import yaw_to_quat
-from spikevla_cli.vln.house import House, Obstacle, Room
-from spikevla_cli.vln.legged import LeggedSim
-from spikevla_cli.vln.locomotion import RobotState, SpikeAController, TrotController, make_controller
-from spikevla_cli.vln.sim import SimConfig
 from tests.conftest import run_cli
 
 LEGGED = OmegaConf.load(PROJECT_ROOT / "conf" / "backend" / "embedded.yaml").legged
 
 
+def make_controller(kind: str, checkpoint) -> object:
+    return legged_controller(
+        OmegaConf.merge(LEGGED, {"controller": kind, "checkpoint": checkpoint and str(checkpoint)})
+    )
+
+
 def _sim(scenes: Path, **over) -> LeggedSim:
-    return LeggedSim(scenes, SimConfig(render=False), OmegaConf.merge(LEGGED, over))
+    lc = OmegaConf.merge(LEGGED, over)
+    return LeggedSim(scenes, SimConfig(render=False), lc, legged_controller(lc))
 
 
 @pytest.fixture(scope="module")
@@ -103,7 +111,7 @@ def test_spike_a_checkpoint_drives_the_go2(tmp_path: Path, open_house: Path) -> 
 
 
 def test_leg_ik_inverts_the_two_link_forward_kinematics() -> None:
-    from spikevla_cli.vln.locomotion import LINK
+    from spikevla_cli.vln.embedded.locomotion import LINK
 
     home_h = 2 * LINK * math.cos(0.9)
     assert TrotController(height=home_h)._ik(0.0, 0.0, 0.0) == pytest.approx((0.0, 0.9, -1.8))
@@ -118,7 +126,7 @@ def test_leg_ik_inverts_the_two_link_forward_kinematics() -> None:
 
 
 def test_a_robot_that_cannot_move_ends_the_episode_as_stuck(open_house: Path) -> None:
-    from spikevla_cli.vln.locomotion import HOME
+    from spikevla_cli.vln.embedded.locomotion import HOME
 
     class Stand(TrotController):  # a real controller that only ever holds the home pose
         def __call__(self, state, cmd):
@@ -139,7 +147,7 @@ def test_spike_a_observation_matches_the_policy_env(open_house: Path) -> None:
     import torch
 
     from spikevla_cli.envs.go2_velocity import Go2VelocityEnv
-    from spikevla_cli.vln.locomotion import HOME
+    from spikevla_cli.vln.embedded.locomotion import HOME
 
     cfg = OmegaConf.to_container(
         OmegaConf.load(PROJECT_ROOT / "conf" / "env" / "go2_flat.yaml"), resolve=True

@@ -10,10 +10,10 @@ import pytest
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vln.dataset import load_r2r, parse_episode
-from spikevla_cli.vln.embedded import write_scene
+from spikevla_cli.vln.embedded.generate import write_scene
+from spikevla_cli.vln.embedded.house import House, Obstacle, Room
+from spikevla_cli.vln.embedded.sim import DiscreteSim, SimConfig
 from spikevla_cli.vln.frames import yaw_to_quat
-from spikevla_cli.vln.house import House, Obstacle, Room
-from spikevla_cli.vln.sim import DiscreteSim, SimConfig
 
 
 @pytest.fixture
@@ -76,6 +76,9 @@ def test_missing_scene_names_the_file(tmp_path: Path) -> None:
         sim.reset(parse_episode({**_episode([0, 0, 0], 0).raw, "scene_id": "embedded/nope/nope.xml"}, "mem"))
     with pytest.raises(SpikevlaError, match=r"scene_id=mp3d/x/x.glb: .*need backend=habitat"):
         sim.reset(parse_episode({**_episode([0, 0, 0], 0).raw, "scene_id": "mp3d/x/x.glb"}, "mem"))
+    for bad in ("embedded/../../../etc/x.xml", "/etc/x.xml"):  # a scene_id may not escape scenes_dir
+        with pytest.raises(SpikevlaError, match=r"scene_id=.*path escapes its root"):
+            sim.reset(parse_episode({**_episode([0, 0, 0], 0).raw, "scene_id": bad}, "mem"))
 
 
 def test_render_shape_fov_and_content(tiny_bench: Path) -> None:
@@ -103,4 +106,4 @@ def test_shortest_path_sensor_reaches_the_goal(tiny_bench: Path) -> None:
             obs = sim.step(a)
             if a == 0:
                 break
-        assert sim.geodesic_distance(sim.position, [ep.goal_position]) < 0.3
+        assert sim.geodesic_distance(sim.position, [ep.goal_position]) < 0.5  # VLN-CE's 0.5 m goal radius

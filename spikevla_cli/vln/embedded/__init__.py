@@ -1,0 +1,1 @@
+"""The embedded benchmark: procedural houses, exact geometry, instructions, discrete and legged simulators."""
