@@ -217,7 +217,8 @@ def house_episodes(args: tuple) -> tuple[House, list[VLNEpisode]]:
         seen = visible_landmarks(scene, locs, heads, sim.cfg.sensor_height, cands)
         heading0 = quat_to_yaw(ep.start_rotation) + math.pi / 2
         route = Route(plan, heading0, goal, ob, seen)
-        ep.instruction = {"instruction_text": describe_path(house, route, rng)}
+        words_rng = np.random.default_rng([spec.seed, SPLIT_CODE[split], index, len(out), 7])  # text only
+        ep.instruction = {"instruction_text": describe_path(house, route, words_rng)}
         ep.info["goal_object"] = ob.name if ob is not None else ""
         ep.info["landmarks"] = route.mentioned  # Obstacle names the instruction refers to (audit, tests)
         out.append(ep)

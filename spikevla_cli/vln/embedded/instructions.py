@@ -26,7 +26,7 @@ from spikevla_cli.vln.frames import wrap
 
 SPECIAL = ["<PAD>", "<UNK>", "<EOS>"]
 MAX_TOKENS = 200  # R2R-CE preprocessed instruction_tokens length
-TARGET_WORDS = (18, 33)  # drop optional phrases above the upper bound (R2R: 29 words on average)
+MAX_WORDS = 30  # optional phrases are dropped while the instruction is longer (R2R: 29 words on average)
 
 
 @dataclass
@@ -92,17 +92,17 @@ def describe_path(house: House, route: Route, rng: np.random.Generator) -> str:
     """Instruction text for ``route`` (deterministic in ``rng``); ``route.mentioned`` gets the pieces named."""
     path, nm = np.asarray(route.path, dtype=np.float64), Namer(house, rng)
     rooms = [house.room_at(*p) for p in path]
-    events: list[tuple[float, str, bool]] = []  # (position along path, phrase, optional)
+    events: list[tuple] = []  # (position along path, phrase, droppable: 0 never, 1 first .. 3 last[, piece])
     k = min(len(path) - 1, 4)
     if k > 0:
         d0 = path[k] - path[0]
         w, _ = _turn_word(wrap(math.atan2(d0[1], d0[0]) - route.start_heading))
         if w == "around":
-            events.append((0.0, _pick(rng, T.INITIAL_AROUND), False))
+            events.append((0.0, _pick(rng, T.INITIAL_AROUND), 0))
         elif w is not None:
-            events.append((0.0, _pick(rng, T.INITIAL_TURN).format(d=w), False))
+            events.append((0.0, _pick(rng, T.INITIAL_TURN).format(d=w), 0))
         elif rng.random() < 0.3:
-            events.append((0.0, _pick(rng, T.INITIAL_STRAIGHT), True))
+            events.append((0.0, _pick(rng, T.INITIAL_STRAIGHT), 1))
     # turns: heading ~1 m before vs after each point of a coarse (every 4th) resampling
     coarse = path[::4]
     last, turns = -10, [0]
@@ -110,30 +110,32 @@ def describe_path(house: House, route: Route, rng: np.random.Generator) -> str:
         a, b = coarse[i] - coarse[i - 1], coarse[i + 1] - coarse[i]
         w, slight = _turn_word(wrap(math.atan2(b[1], b[0]) - math.atan2(a[1], a[0])))
         if w in ("left", "right") and i - last > 2:
-            events.append((i * 4 + 0.5, _pick(rng, T.TURN_SLIGHT if slight else T.TURN).format(d=w), slight))
+            events.append(
+                (i * 4 + 0.5, _pick(rng, T.TURN_SLIGHT if slight else T.TURN).format(d=w), int(slight))
+            )
             last = i
             turns.append(i * 4)
     for a, b in zip(turns, [*turns[1:], len(path) - 1], strict=True):  # long straight stretches
         run = float(np.linalg.norm(np.diff(path[a : b + 1], axis=0), axis=1).sum())
         if run >= 3.0 and rng.random() < 0.35:
             n = T.NUMBER_WORDS[min(int(round(run)), len(T.NUMBER_WORDS) - 1)]
-            events.append((a + 0.6, _pick(rng, T.STRAIGHT_FOR).format(n=n), True))
+            events.append((a + 0.6, _pick(rng, T.STRAIGHT_FOR).format(n=n), 1))
     # rooms: leave the start room, then every room entered (the hallway is walked along)
     seq = [(0, rooms[0])]
     for i in range(1, len(rooms)):
         if rooms[i].name != seq[-1][1].name:
             seq.append((i, rooms[i]))
     if len(seq) > 1:
-        events.append((0.1, _pick(rng, T.EXIT).format(r=nm.room(seq[0][1])), False))
+        events.append((0.1, _pick(rng, T.EXIT).format(r=nm.room(seq[0][1])), 2 if len(seq) > 2 else 0))
     for j, (i, r) in enumerate(seq[1:], start=1):
         final = j == len(seq) - 1
         if r.kind == HALLWAY:
             tpl = T.ALONG_HALL if rng.random() < 0.5 else T.ENTER_HALL
-            events.append((i + 0.2, _pick(rng, tpl).format(r=nm.room(r)), not final))
+            events.append((i + 0.2, _pick(rng, tpl).format(r=nm.room(r)), 0 if final else 1))
         else:
             through = not final and rng.random() < 0.4
             events.append(
-                (i + 0.2, _pick(rng, T.THROUGH if through else T.ENTER).format(r=nm.room(r)), through)
+                (i + 0.2, _pick(rng, T.THROUGH if through else T.ENTER).format(r=nm.room(r)), 2 * through)
             )
     # landmarks passed: visible from the path, in an entered room, within 2.5 m of it
     entered = {r.name for _, r in seq}
@@ -156,7 +158,7 @@ def describe_path(house: House, route: Route, rng: np.random.Generator) -> str:
             txt = _pick(rng, T.PASS).format(o=nm.obj(ob))
         else:
             txt = _pick(rng, T.TOWARDS).format(o=nm.obj(ob))
-        events.append((i + 0.3, txt, True, ob.name))
+        events.append((i + 0.3, txt, 3, ob.name))
     goal_room = house.room_at(*route.goal)
     if route.goal_object is not None:
         if rng.random() < 0.35:
@@ -169,21 +171,27 @@ def describe_path(house: House, route: Route, rng: np.random.Generator) -> str:
         stop = _pick(rng, T.STOP_IN).format(r=nm.room(goal_room))
     events.sort(key=lambda e: e[0])
     phrases = _dedupe(events)
-    while sum(len(p.split()) for p, _, _ in phrases) + len(stop.split()) > TARGET_WORDS[1]:
-        opt = [k for k, (_, o, _) in enumerate(phrases) if o]
+    if len(phrases) > 1 and rng.random() < 0.3:
+        stop = "\x00" + stop  # joined with a "finally" connector
+    seed = int(rng.integers(1 << 31))  # the wording is fixed first, then optional phrases go until it fits
+    text = _sentences([p for p, _, _ in phrases] + [stop], np.random.default_rng(seed))
+    while len(tokenize(text)) - text.count(".") - text.count(",") > MAX_WORDS:
+        level = min(
+            (o for _, o, _ in phrases if o), default=0
+        )  # 1 filler, 2 rooms passed, 3 furniture passed
+        opt = [k for k, (_, o, _) in enumerate(phrases) if o == level and level]
         if not opt:
             break
         phrases.pop(opt[int(rng.integers(len(opt)))])
+        text = _sentences([p for p, _, _ in phrases] + [stop], np.random.default_rng(seed))
     route.mentioned = [m for _, _, m in phrases if m] + (
         [route.goal_object.name] if route.goal_object else []
     )
-    if len(phrases) > 2 and rng.random() < 0.3:
-        stop = "\x00" + stop  # joined with a "finally" connector
-    return _sentences([p for p, _, _ in phrases] + [stop], rng)
+    return text
 
 
-def _dedupe(events: list[tuple]) -> list[tuple[str, bool, str | None]]:
-    out: list[tuple[str, bool, str | None]] = []
+def _dedupe(events: list[tuple]) -> list[tuple[str, int, str | None]]:
+    out: list[tuple[str, int, str | None]] = []
     for e in events:
         if not out or out[-1][0] != e[1]:
             out.append((e[1], e[2], e[3] if len(e) > 3 else None))

@@ -80,8 +80,9 @@ STOP_PLAIN = [
     "stop there", "wait there", "stop", "and stop", "then stop", "stop and wait", "you have arrived", "that is the goal",
 ]  # fmt: skip
 CONNECT = [", then ", " and ", ", and then ", ". Then ", ". Next, ", ". After that, ", ", ", ". Now ", ". ",
-           ". Afterwards, ", ". From there, ", ". Once you are there, ", ". When you get there, ", ", after which "]  # fmt: skip
-FINALLY = [". Finally, ", ". At last, ", ". There, ", ", and finally "]
+           ". Afterwards, ", ", after which "]  # fmt: skip
+FINALLY = [". Finally, ", ". At last, ", ". There, ", ", and finally ", ". Once you are there, ", ". When you get there, ",
+           ". From there, "]  # fmt: skip
 STRAIGHT_FOR = [
     "walk straight for about {n} meters", "go forward roughly {n} metres", "continue straight for {n} meters",
     "keep walking straight for around {n} metres", "walk ahead about {n} meters",
@@ -127,7 +128,7 @@ OBJECT_WORDS = {
     "crib": ["crib", "cot", "baby bed"], "treadmill": ["treadmill", "running machine"], "vase": ["vase", "urn"],
 }  # fmt: skip
 DIRECTION_WORDS = {"left": ["left"], "right": ["right"]}
-ROOM_WITH_PAINT = ["the {r} with the {p} walls", "the {p} {r}", "the {r} painted {p}"]
+ROOM_WITH_PAINT = ["the {p} {r}", "the {p} {r}", "the {r} with {p} walls", "the {r} painted {p}"]
 
 ALL_TEMPLATES = [
     *INITIAL_TURN, *INITIAL_AROUND, *INITIAL_STRAIGHT, *EXIT, *ENTER, *ENTER_HALL, *ALONG_HALL, *THROUGH, *TURN,
