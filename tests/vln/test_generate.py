@@ -53,7 +53,8 @@ def test_committed_benchmark_layout_sizes_and_splits() -> None:
     ids = [e.episode_id for s in splits.values() for e in s[0]]
     assert len(ids) == len(set(ids))
     dist = np.array([e.info["geodesic_distance"] for e in eps])
-    assert dist.min() >= 4.0 and dist.max() <= 20.0 and 8.5 <= dist.mean() <= 11.5  # R2R-CE: ~10 m
+    # R2R-CE averages ~10 m; the flat acceptance (blind-prior trade-off, docs/vln.md) gives ~11.5 m here
+    assert dist.min() >= 4.0 and dist.max() <= 18.0 and 9.0 <= dist.mean() <= 12.5
     for e in eps:
         assert e.gt_locations and e.gt_actions[-1] == 0 and len(e.reference_path) >= 2
         assert e.gt_locations[0] == e.start_position and e.goals[0]["radius"] == 3.0
