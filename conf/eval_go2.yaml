@@ -22,6 +22,8 @@ eval:
   video_steps: 500       # first 10 s of the episode
   video_every: 2         # render every 2nd control step -> 25 fps
   video_size: [240, 320] # height, width (px)
+energy:
+  count_neuron_updates: false  # true: also charge every Spike-A neuron's state update per step (not in the paper's SOPs)
 hydra:
   job:
     name: eval_go2

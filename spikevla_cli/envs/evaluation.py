@@ -131,12 +131,16 @@ def run_episodes(
     return stats
 
 
+#: Per neuron and time step (MACs, ACs) of the state update, by neuron kind (``energy.count_neuron_updates``):
+#: if: v += I; lif: v = decay*v + I; clif: c = decay*c + I, v = decay*v + c. Resets ride on the spike (1 AC each).
+NEURON_UPDATE_OPS = {"if": (0, 1), "lif": (1, 1), "clif": (2, 2)}
+
+
 class SpikeCounter:
     """Forward hooks on Spike-A's layers: counts nonzero input spikes per inference for SOP accounting.
 
-    ``stats()`` returns the paper's layer list: the population encoder (real-valued input, charged dense MACs)
-    first, then every spiking fully connected layer (SOPs = input spikes x fan-out), then the grouped rate
-    decoder (SOPs = output spikes x 1).
+    ``stats()`` returns the paper's layer list (encoder first, charged dense; then every spiking layer's SOPs =
+    input spikes x fan-out); ``ops()`` counts every operation of one inference, see :meth:`ops`.
     """
 
     def __init__(self, actor: nn.Module):
@@ -155,7 +159,7 @@ class SpikeCounter:
 
         return fn
 
-    def _out_hook(self, _m, _inputs, out):
+    def _out_hook(self, _m, _inputs, out):  # only runs for the spiking (rate) readout
         self.nnz[-1] += float((out != 0).sum())
 
     def stats(self) -> list[LayerStat]:
@@ -167,9 +171,41 @@ class SpikeCounter:
             out.append(LayerStat(f"fcs.{i}", "linear", float(fc.in_features * fc.out_features),
                                  self.nnz[i] / n * fc.out_features, t))  # fmt: skip
         dec = a.decoder
-        out.append(
-            LayerStat("decoder", "grouped_linear", float(dec.act_dim * dec.pop_dim), self.nnz[-1] / n, t)
-        )
+        sops = self.nnz[-1] / n if a.readout == "rate" else 0.0
+        out.append(LayerStat("decoder", "grouped_linear", float(dec.act_dim * dec.pop_dim), sops, t))
+        return out
+
+    def ops(self, count_neuron_updates: bool = False) -> dict[str, float]:
+        """MACs and ACs of one inference (mean over the counted ones), total and per part.
+
+        * encoder: D*P receptive fields (1 MAC each; + D*P MACs for lambda != 1), T*D*P membrane accumulates
+          and one reset subtraction per emitted spike (ACs);
+        * every fully connected layer: input spikes x fan-out (SOPs, ACs) + one bias add per output and step;
+        * readout ``membrane``: the decoder's A*Q MACs on the real-valued mean membrane, (T-1)*A*Q adds for the
+          time mean and A bias adds; ``rate``: one AC per output spike (the decoder weight is added) + A biases;
+        * ``count_neuron_updates``: every spiking or readout neuron's state update per step
+          (:data:`NEURON_UPDATE_OPS`), which the paper's SOP formula leaves out.
+        """
+        a = self.actor
+        n = max(self.inferences, 1)
+        t = a.timesteps
+        enc_n = a.encoder.out_dim
+        parts = {"encoder": (enc_n * (1 + (a.enc_cfg["lam"] != 1.0)), t * enc_n + self.nnz[0] / n)}
+        for i, fc in enumerate(a.fcs):
+            parts[f"fcs.{i}"] = (0.0, self.nnz[i] / n * fc.out_features + t * fc.out_features)
+        aq = a.decoder.act_dim * a.decoder.pop_dim
+        if a.readout == "membrane":
+            parts["readout"] = (float(aq), (t - 1) * aq + a.decoder.act_dim)
+        else:
+            parts["readout"] = (0.0, self.nnz[-1] / n + a.decoder.act_dim)
+        if count_neuron_updates:
+            mac, ac = NEURON_UPDATE_OPS[a.neurons[0].kind]
+            neurons = sum(fc.out_features for fc in a.fcs)  # hidden layers + the output populations
+            parts["neuron_updates"] = (float(mac * neurons * t), float(ac * neurons * t))
+        out = {f"{k}_macs": float(v[0]) for k, v in parts.items()}
+        out.update({f"{k}_acs": float(v[1]) for k, v in parts.items()})
+        out["macs"] = float(sum(v[0] for v in parts.values()))
+        out["acs"] = float(sum(v[1] for v in parts.values()))
         return out
 
     def close(self) -> None:

@@ -3,7 +3,10 @@ Action Policy").
 
 obs (normalised, B x D) -> population encoder (D*P receptive fields) -> deterministic soft-reset IF spikes
 over T steps -> fully connected spiking layers (IF / LIF / current-based LIF, surrogate-gradient BPTT) ->
-output populations (A x Q spiking neurons) -> rate decoder a = W_d . mean_t(spikes) + b_d.
+output populations (A x Q neurons) -> decoder a = W_d . mean_t(x) + b_d, where x is either the output
+populations' membrane potential (``readout="membrane"``: non-spiking output neurons, the paper's decoder
+equation, which averages m_K^t) or their spikes (``readout="rate"``: spike counts, the paper's text and PopSAN).
+An optional PopSAN head squashes the mean: a = head_scale * tanh(.) (``head="tanh"``).
 Neuron state is zeroed at every forward call, i.e. at every control step (PopSAN does the same).
 
 :class:`SpikeAModel` subclasses rsl_rl's ``MLPModel`` so PPO, the observation normaliser and the Gaussian
@@ -25,6 +28,8 @@ from spikevla_cli.snn.population import PopulationDecoder, PopulationEncoder, de
 from spikevla_cli.snn.surrogate import SURROGATES
 
 NEURONS = ("if", "lif", "clif")
+READOUTS = ("membrane", "rate")
+HEADS = ("linear", "tanh")
 
 
 class SpikingNeuron(nn.Module):
@@ -65,6 +70,25 @@ class SpikingNeuron(nn.Module):
             s = self._spike(v - self.th, self.width)
         return s, (c, v, s)
 
+    def membrane(self, current: torch.Tensor) -> torch.Tensor:
+        """Non-spiking readout: the same charge dynamics without threshold or reset, (T, B, N) -> (T, B, N).
+
+        ``if``: v_t = v_{t-1} + I_t; ``lif``: v_t = v_decay*v_{t-1} + I_t; ``clif``: c_t = c_decay*c_{t-1} + I_t,
+        v_t = v_decay*v_{t-1} + c_t (ILC-SAN's NonSpikingIFNode / "mean-mem" decode, generalised to the kind).
+        """
+        c = v = torch.zeros_like(current[0])
+        out = []
+        for t in range(current.shape[0]):
+            if self.kind == "if":
+                v = v + current[t]
+            elif self.kind == "lif":
+                v = self.vd * v + current[t]
+            else:
+                c = self.cd * c + current[t]
+                v = self.vd * v + c
+            out.append(v)
+        return torch.stack(out)
+
     def forward(self, current: torch.Tensor) -> torch.Tensor:
         state, out = None, []
         for t in range(current.shape[0]):
@@ -95,8 +119,20 @@ class SpikingActor(nn.Module):
         sigma_init: float = 1.0,
         encoder: dict | None = None,
         neuron_cfg: dict | None = None,
+        readout: str = "membrane",
+        head: str = "linear",
+        head_scale: float = 3.0,
+        decoder_init: float = 1.0,
     ):
         super().__init__()
+        if readout not in READOUTS:
+            raise SpikevlaError(f"policy.readout={readout}: expected one of {list(READOUTS)}")
+        if head not in HEADS:
+            raise SpikevlaError(f"policy.head={head}: expected one of {list(HEADS)}")
+        if float(decoder_init) < 0 or float(head_scale) <= 0:
+            raise SpikevlaError(
+                f"policy.decoder_init={decoder_init}, policy.head_scale={head_scale}: need >= 0 and > 0"
+            )
         if int(timesteps) < 1:
             raise SpikevlaError(f"policy.timesteps={timesteps}: must be >= 1")
         if int(decoder_pop_dim) < 1:
@@ -104,38 +140,60 @@ class SpikingActor(nn.Module):
         if not hidden_dims or any(int(h) < 1 for h in hidden_dims):
             raise SpikevlaError(f"policy.actor_dims={list(hidden_dims)}: need at least one layer, sizes >= 1")
         self.timesteps = int(timesteps)
+        self.readout, self.head, self.head_scale = readout, head, float(head_scale)
         self.enc_cfg = {"lam": 1.0, "theta": 1.0, "eps": 1e-3, **(encoder or {})}
+        if self.enc_cfg["lam"] == "auto":  # T+1 evenly spaced count levels over A in [0, 1] (docs/policy.md)
+            self.enc_cfg["lam"] = float(self.enc_cfg["theta"]) * (self.timesteps + 1) / self.timesteps
+        self.enc_cfg = {k: float(v) for k, v in self.enc_cfg.items()}
         self.encoder = PopulationEncoder(in_dim, pop_dim, kernel, mean_range, sigma_init)
         dims = [self.encoder.out_dim, *[int(h) for h in hidden_dims], int(out_dim) * int(decoder_pop_dim)]
         self.fcs = nn.ModuleList(nn.Linear(a, b) for a, b in zip(dims[:-1], dims[1:], strict=True))
         self.neurons = nn.ModuleList(SpikingNeuron(neuron, **(neuron_cfg or {})) for _ in self.fcs)
-        self.decoder = PopulationDecoder(out_dim, decoder_pop_dim)
+        self.decoder = PopulationDecoder(out_dim, decoder_pop_dim, float(decoder_init))
         self.last_spikes: list[torch.Tensor] = []
 
     def encode(self, x: torch.Tensor) -> torch.Tensor:
         """(B, D) -> encoder spike trains (T, B, D*P)."""
         return deterministic_if_encode(self.encoder(x), self.timesteps, **self.enc_cfg)
 
+    def _decode(self, x: torch.Tensor) -> torch.Tensor:
+        a = self.decoder(x)
+        return self.head_scale * torch.tanh(a / self.head_scale) if self.head == "tanh" else a
+
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         s = self.encode(x)
         spikes = [s]
-        for fc, neuron in zip(self.fcs, self.neurons, strict=True):
+        last = len(self.fcs) - 1
+        for i, (fc, neuron) in enumerate(zip(self.fcs, self.neurons, strict=True)):
+            if i == last and self.readout == "membrane":
+                self.last_spikes = spikes
+                return self._decode(neuron.membrane(fc(s)).mean(0))
             s = neuron(fc(s))
             spikes.append(s)
         self.last_spikes = spikes
-        return self.decoder(s.mean(0))
+        return self._decode(s.mean(0))
 
     def forward_stepwise(self, x: torch.Tensor) -> torch.Tensor:
         """Same function as :meth:`forward`, evaluated one time step at a time through every layer."""
         enc = self.encode(x)
         states: list[tuple | None] = [None] * len(self.fcs)
-        acc = 0.0
+        n_spiking = len(self.fcs) - (1 if self.readout == "membrane" else 0)
+        out = self.neurons[-1]
+        acc, c, v = 0.0, 0.0, 0.0
         for t in range(self.timesteps):
             s = enc[t]
-            for i, (fc, neuron) in enumerate(zip(self.fcs, self.neurons, strict=True)):
-                s, states[i] = neuron.step(fc(s), states[i])
+            for i in range(n_spiking):
+                s, states[i] = self.neurons[i].step(self.fcs[i](s), states[i])
+            if self.readout == "membrane":  # non-spiking output neurons (SpikingNeuron.membrane, one step)
+                cur = self.fcs[-1](s)
+                if out.kind == "clif":
+                    c = out.cd * c + cur
+                    v = out.vd * v + c
+                else:
+                    v = (out.vd * v if out.kind == "lif" else v) + cur
+                s = v
             acc = acc + s
-        return self.decoder(acc / self.timesteps)
+        return self._decode(acc / self.timesteps)
 
 
 class SpikeAModel(MLPModel):

@@ -110,15 +110,16 @@ def deterministic_if_encode(
 
 
 class PopulationDecoder(nn.Module):
-    """Per-action linear readout of output-population firing rates: a_i = sum_k W[i, k] fr[i, k] + b[i].
+    """Per-action linear readout of the output populations: a_i = sum_k W[i, k] x[i, k] + b[i], x = firing
+    rates or mean membrane potentials. Weights start U(+-init_scale/sqrt(Q)), bias 0.
 
-    Shapes: ``forward(rates: (B, A * Q)) -> (B, A)`` with Q = neurons per action population.
+    Shapes: ``forward(x: (B, A * Q)) -> (B, A)`` with Q = neurons per action population.
     """
 
-    def __init__(self, act_dim: int, pop_dim: int):
+    def __init__(self, act_dim: int, pop_dim: int, init_scale: float = 1.0):
         super().__init__()
         self.act_dim, self.pop_dim = int(act_dim), int(pop_dim)
-        bound = 1.0 / math.sqrt(self.pop_dim)
+        bound = float(init_scale) / math.sqrt(self.pop_dim)  # init_scale 1: PyTorch's Conv1d/Linear default
         self.weight = nn.Parameter(torch.empty(self.act_dim, self.pop_dim).uniform_(-bound, bound))
         self.bias = nn.Parameter(torch.zeros(self.act_dim))
 

@@ -18,7 +18,7 @@ import numpy as np
 import torch
 from omegaconf import DictConfig, OmegaConf
 
-from spikevla_cli.energy import ann_energy, dense_macs, memory_mb, snn_energy
+from spikevla_cli.energy import ann_energy, dense_macs, estimate, memory_mb
 from spikevla_cli.envs.evaluation import EpisodeStats, SpikeCounter, run_episodes
 from spikevla_cli.envs.go2_velocity import Go2VelocityEnv
 from spikevla_cli.errors import SpikevlaError
@@ -35,13 +35,19 @@ def build_actor(ckpt: dict, env: Go2VelocityEnv, path: str) -> torch.nn.Module:
 
 
 def actor_energy(actor: torch.nn.Module, counter: SpikeCounter | None, env: Go2VelocityEnv, preset) -> dict:
-    """Energy/ACE per inference (one control step) and memory of the actor network (not the critic)."""
+    """Energy/ACE per inference (one control step) and memory of the actor network (not the critic).
+
+    Spike-A: every op of :meth:`SpikeCounter.ops` (encoder, SOPs, biases, readout MACs; neuron state updates
+    with ``energy.count_neuron_updates=true``); ANN: its dense MACs (paper eq. energy_ann).
+    """
     x = actor.get_latent(env.get_observations()[:1])
     if counter is not None:
-        est = snn_energy(counter.stats(), preset)
+        ops = counter.ops(bool(preset.get("count_neuron_updates", False)))
+        est = estimate(ops["macs"], ops["acs"], preset)
         neurons = sum(fc.out_features for fc in actor.mlp.fcs) + actor.mlp.encoder.out_dim
         state = [torch.zeros(2 * neurons)]  # membrane + current of every neuron
-        rates = {f"energy/rate_{s.name}": s.rate for s in counter.stats()[1:]}
+        rates = {f"energy/rate_{s.name}": s.rate for s in counter.stats()[1:-1]}
+        rates.update({f"energy/{k}": v for k, v in ops.items() if k not in ("macs", "acs")})
     else:
         est = ann_energy(dense_macs(actor.mlp, x), preset)
         state, rates = [], {}

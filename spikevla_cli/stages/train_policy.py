@@ -3,15 +3,22 @@
 Life cycle: build the MuJoCo VecEnv and rsl_rl's OnPolicyRunner from the config, optionally resume from
 ``train.resume``, learn in chunks of ``train.save_interval`` iterations (a checkpoint after each chunk, the
 iteration counter continues across resumes), log through :class:`~spikevla_cli.tracking.rslrl.MlflowLogWriter`.
-Ctrl-C (or SIGTERM) writes ``interrupted.pt`` and re-raises, so the dispatcher ends the MLflow run KILLED.
-Checkpoints are rsl_rl's dict plus ``infos["spikevla"]`` (architecture and env config, plain types only),
-so they load with ``torch.load(weights_only=True)``.
+Ctrl-C (or SIGTERM) writes ``interrupted.pt`` and re-raises, so the dispatcher ends the MLflow run KILLED;
+``interrupted.pt`` holds the state after the last *finished* iteration and ``iter`` names that iteration,
+so a resume continues at ``iter + 1`` and no iteration is skipped or repeated.
+Checkpoints are rsl_rl's dict plus ``infos["spikevla"]`` (architecture and env config, plain types only;
+``infos.spikevla.train`` = provenance: teacher, iterations, wall_s, git_commit), so they load with
+``torch.load(weights_only=True)``. ``train/command_dependence`` (RMS change of the deterministic action when
+the command in the observation is replaced by another random command, same states) is logged every
+``train.command_dependence_every`` iterations: it rises within ~100 iterations in runs that learn to walk.
 """
 
 from __future__ import annotations
 
+import copy
 import logging
 import signal
+import subprocess
 import threading
 import time
 from collections.abc import Mapping
@@ -21,14 +28,17 @@ from typing import Any
 import torch
 from omegaconf import DictConfig, OmegaConf
 from rsl_rl.runners import OnPolicyRunner
+from tensordict import TensorDict
 
+from spikevla_cli.envs import go2_constants as C
 from spikevla_cli.envs.go2_velocity import Go2VelocityEnv
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.tracking import TrackedRun
 
 log = logging.getLogger(__name__)
 CHECKPOINT_FORMAT = "spikevla-policy/1"
-_SNN_KEYS = ("timesteps", "pop_dim", "kernel", "decoder_pop_dim", "neuron", "mean_range", "sigma_init")
+_SNN_KEYS = ("timesteps", "pop_dim", "kernel", "decoder_pop_dim", "neuron", "mean_range", "sigma_init",
+             "readout", "head", "head_scale", "decoder_init")  # fmt: skip
 
 
 def actor_cfg(policy: Mapping[str, Any]) -> dict:
@@ -74,15 +84,109 @@ def train_cfg(cfg: DictConfig, run_id: str | None = None) -> dict:
     return tc
 
 
-class PolicyRunner(OnPolicyRunner):
-    """OnPolicyRunner whose checkpoints carry the architecture (``infos["spikevla"]``) for ``eval go2``."""
+def git_commit() -> str:
+    """The source tree's commit (``+dirty`` with uncommitted changes), or ``unknown`` outside a git checkout."""
+    here = Path(__file__).resolve().parent
+    try:
+        sha = subprocess.run(
+            ["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=10
+        )
+        if sha.returncode != 0:
+            return "unknown"
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=here,
+                               capture_output=True, text=True, timeout=10)  # fmt: skip
+        return sha.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "")
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
 
-    def __init__(self, env, cfg: dict, meta: dict, log_dir: str | None = None, device: str = "cpu"):
+
+@torch.no_grad()
+def command_dependence(
+    policy: torch.nn.Module, obs: TensorDict, ranges: Mapping, gen: torch.Generator
+) -> float:
+    """RMS change of the deterministic action mean (N, 12) between two random commands at the same states.
+
+    ``obs`` is the current observation batch; the command slice of ``actor`` is overwritten with two draws from
+    the env's uniform command ranges. A policy that ignores its command scores 0.
+    """
+    sl = C.OBS_SLICES["command"]
+    x = obs["actor"]
+    lo = torch.tensor([float(ranges[k][0]) for k in ("lin_vel_x", "lin_vel_y", "ang_vel_z")])
+    hi = torch.tensor([float(ranges[k][1]) for k in ("lin_vel_x", "lin_vel_y", "ang_vel_z")])
+    acts = []
+    for _ in range(2):
+        xc = x.clone()
+        xc[:, sl] = lo + (hi - lo) * torch.rand(x.shape[0], 3, generator=gen)
+        acts.append(policy(TensorDict({**obs.to_dict(), "actor": xc}, batch_size=obs.batch_size)))
+    return float(torch.sqrt(torch.mean((acts[0] - acts[1]) ** 2)))
+
+
+class WallClockReached(Exception):  # noqa: N818 - a normal end, not an error
+    """Raised from the iteration hook when ``train.max_wall_s`` has passed (the run then ends normally)."""
+
+
+class PolicyRunner(OnPolicyRunner):
+    """OnPolicyRunner whose checkpoints carry the architecture (``infos["spikevla"]``) for ``eval go2``.
+
+    After every finished iteration (rsl_rl calls ``logger.log``) it keeps a copy of the training state, so an
+    interrupt can save exactly the last finished iteration, and logs ``train/command_dependence``.
+    A SIGTERM sets :attr:`stop_requested`; the run then stops at the next iteration boundary.
+    """
+
+    def __init__(self, env, cfg: dict, meta: dict, log_dir: str | None = None, device: str = "cpu",
+                 cd_every: int = 10):  # fmt: skip
         super().__init__(env, cfg, log_dir, device)
         self.meta = meta
+        self.finished: int = -1  # last finished iteration
+        self.snapshot: dict | None = None
+        self.stop_requested = False
+        self.cd_every = int(cd_every)
+        self.cd_gen = torch.Generator().manual_seed(0)
+        self.last_command_dependence = float("nan")
+        self.deadline = float("inf")  # time.time() after which the run stops at the next iteration boundary
+        self._log = self.logger.log
+        self.logger.log = self._after_iteration  # type: ignore[method-assign]
+
+    def _after_iteration(self, it: int, **kwargs) -> None:
+        self._log(it=it, **kwargs)
+        if self.cd_every > 0 and it % self.cd_every == 0:
+            policy = self.alg.get_policy()
+            was_training = policy.training
+            policy.eval()
+            cd = command_dependence(
+                policy, self.env.get_observations(), self.env.cfg["commands"], self.cd_gen
+            )
+            policy.train(was_training)
+            self.last_command_dependence = cd
+            rew = self.logger.rewbuffer
+            log.info("iteration %d: train/command_dependence %.3f, mean reward %.2f", it, cd,
+                     sum(rew) / len(rew) if rew else float("nan"))  # fmt: skip
+            if self.logger.writer is not None:
+                self.logger.writer.add_scalar("Train/command_dependence", cd, it)
+        self.finished = it
+        self.snapshot = copy.deepcopy(self.alg.save())
+        if self.stop_requested:
+            raise KeyboardInterrupt("SIGTERM")
+        if time.time() > self.deadline:
+            if self.logger.writer is not None:  # rsl_rl would save model_<it> only after this hook
+                self.save(str(Path(self.logger.log_dir) / f"model_{it}.pt"))
+            raise WallClockReached(it)
 
     def save(self, path: str, infos: dict | None = None) -> None:
+        self.meta["train"]["iterations"] = int(self.current_learning_iteration) + 1
+        self.meta["train"]["wall_s"] = float(self.meta["train"]["wall_s_before"] + time.time() - self.t_start)
         super().save(path, infos={"spikevla": self.meta, **(infos or {})})
+
+    def save_finished(self, path: str) -> None:
+        """Save the state after the last finished iteration (``iter`` = that iteration)."""
+        self.current_learning_iteration = self.finished
+        if self.snapshot is None:  # nothing finished in this process: the loaded / initial state is unchanged
+            self.save(path)
+            return
+        live = self.alg.save()
+        self.alg.load(self.snapshot, None, strict=True)
+        self.save(path)
+        self.alg.load(live, None, strict=True)
 
 
 def load_checkpoint(path: str | Path) -> dict:
@@ -113,7 +217,19 @@ def make_runner(
 ) -> PolicyRunner:
     """Build env-bound PPO runner + checkpoint metadata from the composed config."""
     tc = train_cfg(cfg, run_id)
+    teacher = cfg.train.get("teacher")
     meta = {
+        "train": {  # provenance; iterations/wall_s are rewritten at every save, a resume adds to them
+            "teacher": str(teacher) if teacher else None,
+            "iterations": 0,
+            "wall_s": 0.0,
+            "wall_s_before": 0.0,
+            "git_commit": git_commit(),
+            "resumed_from": None,
+            "seed": int(cfg.seed),
+            "num_envs": int(cfg.env.num_envs),
+            "learning_rate": float(cfg.train.algorithm.learning_rate),
+        },
         "format": CHECKPOINT_FORMAT,
         "policy": OmegaConf.to_container(cfg.policy, resolve=True),
         "env": OmegaConf.to_container(cfg.env, resolve=True),
@@ -121,7 +237,10 @@ def make_runner(
         "critic": tc["critic"],
         "obs_groups": tc["obs_groups"],
     }
-    return PolicyRunner(env, tc, meta, str(log_dir) if log_dir else None, "cpu")
+    runner = PolicyRunner(env, tc, meta, str(log_dir) if log_dir else None, "cpu",
+                          int(cfg.train.get("command_dependence_every", 10)))  # fmt: skip
+    runner.t_start = time.time()
+    return runner
 
 
 def resume(runner: PolicyRunner, path: str) -> int:
@@ -141,6 +260,13 @@ def resume(runner: PolicyRunner, path: str) -> int:
         for group in alg.optimizer.param_groups:
             group["lr"] = runner.cfg["algorithm"]["learning_rate"]
         alg.learning_rate = float(runner.cfg["algorithm"]["learning_rate"])
+    prev = ckpt["infos"]["spikevla"].get("train") or {}
+    train = runner.meta["train"]
+    train["wall_s_before"] = float(prev.get("wall_s", 0.0))
+    train["resumed_from"] = str(path)
+    if prev.get("teacher") and not train["teacher"]:  # a resumed DAgger run stays a DAgger run
+        train["teacher"] = prev["teacher"]
+    runner.finished = int(ckpt["iter"])
     runner.current_learning_iteration = int(ckpt["iter"]) + 1
     return runner.current_learning_iteration
 
@@ -157,6 +283,7 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     ckpt_dir = tracker.output_dir / "checkpoints"
     ckpt_dir.mkdir(parents=True, exist_ok=True)
     runner = make_runner(cfg, env, tracker.run_id, ckpt_dir)
+    runner.t_start = t_begin  # provenance wall_s counts env build + distillation + PPO
     start = resume(runner, str(cfg.train.resume)) if cfg.train.resume else 0
     if cfg.train.get("teacher"):
         from spikevla_cli.envs.distill import distill, load_teacher
@@ -171,13 +298,13 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     chunk = max(1, int(cfg.train.save_interval))
     max_wall = float(cfg.train.max_wall_s) if cfg.train.max_wall_s else float("inf")
     tracker.set_tags({"spikevla.policy": cfg.policy.name, "spikevla.start_iteration": start})
-    t0 = time.time()
+    runner.deadline = t_begin + max_wall  # counted from the stage start: env build + distillation + PPO
     first = True
 
-    def _stop(
-        signum, _frame
-    ):  # SIGTERM (cluster pre-emption, `kill`) takes the Ctrl-C path: checkpoint + KILLED
-        raise KeyboardInterrupt(f"signal {signum}")
+    def _stop(signum, _frame):  # SIGTERM (pre-emption, `kill`): finish the iteration, then the Ctrl-C path
+        if runner.stop_requested:  # a second SIGTERM does not wait
+            raise KeyboardInterrupt(f"signal {signum}")
+        runner.stop_requested = True
 
     main_thread = threading.current_thread() is threading.main_thread()
     previous = signal.signal(signal.SIGTERM, _stop) if main_thread else None
@@ -186,15 +313,14 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
             n = min(chunk, total - runner.current_learning_iteration)
             runner.learn(n, init_at_random_ep_len=first and bool(cfg.train.init_at_random_ep_len))
             first = False
+            if runner.stop_requested:  # SIGTERM between iterations
+                raise KeyboardInterrupt("SIGTERM")
             runner.current_learning_iteration += 1  # rsl_rl leaves it at the last finished iteration
-            if time.time() - t0 > max_wall:
-                log.info(
-                    "train.max_wall_s=%s reached at iteration %d", max_wall, runner.current_learning_iteration
-                )
-                break
+    except WallClockReached:
+        runner.current_learning_iteration = runner.finished + 1
+        log.info("train.max_wall_s=%s reached after iteration %d", max_wall, runner.finished)
     except KeyboardInterrupt:
-        runner.current_learning_iteration = max(start, runner.current_learning_iteration)
-        runner.save(str(ckpt_dir / "interrupted.pt"))
+        runner.save_finished(str(ckpt_dir / "interrupted.pt"))
         log.warning("interrupted: checkpoint written to %s", ckpt_dir / "interrupted.pt")
         raise
     finally:
@@ -208,6 +334,7 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     lg = runner.logger
     metrics = {
         "train/wall_s": wall,
+        "train/final_command_dependence": runner.last_command_dependence,
         "train/iterations_done": float(runner.current_learning_iteration + 1 - start),
         "train/nan_resets": float(env.nan_resets),
     }

@@ -42,11 +42,22 @@ def test_mlflow_tag_mapping() -> None:
     assert mlflow_tag("Train/mean_reward/time") is None
 
 
-@pytest.mark.parametrize("policy", ["spike_a", "ann"])
+@pytest.mark.parametrize(
+    ("policy", "options"),
+    [
+        ("spike_a", []),
+        (
+            "spike_a",
+            ["policy.readout=rate", "policy.head=tanh", "policy.encoder.lam=1.0", "policy.decoder_init=0.1"],
+        ),
+        ("ann", []),
+    ],
+)
 def test_few_iterations_log_metrics_and_resume(
-    policy: str, cli_overrides: list[str], mlflow_uri: str, tmp_path: Path
+    policy: str, options: list[str], cli_overrides: list[str], mlflow_uri: str, tmp_path: Path
 ):
-    assert run_cli(["train-policy", f"policy={policy}", *TINY, *cli_overrides]) == 0
+    TINY_P = [*TINY, *options]  # noqa: N806
+    assert run_cli(["train-policy", f"policy={policy}", *TINY_P, *cli_overrides]) == 0
     client, runs = _runs(mlflow_uri)
     run = runs[0]
     assert run.info.status == "FINISHED"
@@ -61,11 +72,19 @@ def test_few_iterations_log_metrics_and_resume(
     ckpt = torch.load(last, weights_only=True)
     assert ckpt["iter"] == 1 and ckpt["infos"]["spikevla"]["policy"]["name"] == policy
     assert last.stat().st_size < 5 * 2**20
+    prov = ckpt["infos"]["spikevla"]["train"]
+    assert prov["teacher"] is None and prov["iterations"] == 2 and prov["wall_s"] > 0
+    assert isinstance(prov["git_commit"], str) and prov["git_commit"]
+    assert "train/command_dependence" in m and m["train/command_dependence"] >= 0
 
     resumed = _rundir(cli_overrides, tmp_path, "run2")
-    assert run_cli(["train-policy", f"policy={policy}", *TINY, f"train.resume={last}", *resumed]) == 0
+    assert run_cli(["train-policy", f"policy={policy}", *TINY_P, f"train.resume={last}", *resumed]) == 0
     ckpt2 = torch.load(tmp_path / "run2" / "checkpoints" / "last.pt", weights_only=True)
     assert ckpt2["iter"] == 3  # counter continues: iterations 2 and 3
+    prov2 = ckpt2["infos"]["spikevla"]["train"]
+    assert (
+        prov2["iterations"] == 4 and prov2["wall_s"] > prov["wall_s"] and prov2["resumed_from"] == str(last)
+    )
     _, runs = _runs(mlflow_uri)
     steps = {h.step for h in client.get_metric_history(runs[-1].info.run_id, "train/loss/value")}
     assert steps == {2, 3}
@@ -157,3 +176,48 @@ def test_tracking_errors_never_end_training(tmp_path: Path, monkeypatch) -> None
     writer.add_scalar("Loss/value", 2.0, 1)  # step change flushes step 0: fails 3 times, is dropped
     writer.stop()
     assert len(calls) == 6
+
+
+def _interrupt_on_update(monkeypatch, call: int, how: str) -> None:
+    """Interrupt the PPO update of iteration ``call`` (0-based): Ctrl-C inside it, or a SIGTERM sent from it."""
+    import os
+    import signal
+
+    from rsl_rl.algorithms import PPO
+
+    real, calls = PPO.update, []
+
+    def update(self):
+        calls.append(1)
+        if len(calls) == call + 1:
+            if how == "ctrl_c":
+                raise KeyboardInterrupt
+            os.kill(os.getpid(), signal.SIGTERM)
+        return real(self)
+
+    monkeypatch.setattr(PPO, "update", update)
+
+
+@pytest.mark.parametrize(("how", "finished"), [("ctrl_c", 4), ("sigterm", 5)])
+def test_interrupted_checkpoint_is_the_last_finished_iteration(
+    how: str, finished: int, cli_overrides: list[str], mlflow_uri: str, tmp_path: Path, monkeypatch
+):
+    """save_interval=1, interrupted in iteration 5: Ctrl-C loses iteration 5 (iter=4, model_4's weights),
+    SIGTERM lets it finish (iter=5, its updated weights); the resume continues at iter+1, nothing skipped."""
+    _interrupt_on_update(monkeypatch, 5, how)
+    tiny = [o for o in TINY if not o.startswith("train.iterations")] + ["train.iterations=8"]
+    assert run_cli(["train-policy", *tiny, *cli_overrides]) == 130
+    ckpts = tmp_path / "run" / "checkpoints"
+    cut = torch.load(ckpts / "interrupted.pt", weights_only=True)
+    model4 = torch.load(ckpts / "model_4.pt", weights_only=True)["actor_state_dict"]
+    assert cut["iter"] == finished and cut["infos"]["spikevla"]["train"]["iterations"] == finished + 1
+    same = all(torch.equal(cut["actor_state_dict"][k], v) for k, v in model4.items())
+    assert same == (finished == 4)  # Ctrl-C: exactly model_4's weights; SIGTERM: iteration 5's update is in
+    assert not (ckpts / "model_5.pt").exists() or finished == 5
+    monkeypatch.undo()
+    resumed = _rundir(cli_overrides, tmp_path, "run2")
+    tail = [o for o in tiny if not o.startswith("train.iterations")] + ["train.iterations=2"]
+    assert run_cli(["train-policy", *tail, f"train.resume={ckpts / 'interrupted.pt'}", *resumed]) == 0
+    client, runs = _runs(mlflow_uri)
+    steps = sorted(h.step for h in client.get_metric_history(runs[-1].info.run_id, "train/loss/value"))
+    assert steps == [finished + 1, finished + 2]

@@ -1,0 +1,8 @@
+# @package _global_
+# Spike-A actor sizes (paper tab:action_ablation_A): `spikevla train-policy -m experiment=paper_spike_a_actor`
+# (the paper stars [256,128] here but uses [128,128] in its T and P tables; [128,128] is this project's default).
+# CPU budget used for docs/policy.md: add `env.num_envs=64 train.iterations=150`; then `python scripts/spike_a_ablations.py`.
+hydra:
+  sweeper:
+    params:
+      policy.actor_dims: "[128,128]","[256,128]","[256,256]"
