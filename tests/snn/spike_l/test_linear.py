@@ -1,0 +1,78 @@
+"""The spiking Linear: per-branch zero point, per-modality channel sets, popcount SOPs."""
+
+import torch
+
+from spikevla_cli.snn.spike_l import modality
+from spikevla_cli.snn.spike_l.linear import SpikeLinear, popcount
+from spikevla_cli.snn.spike_l.neuron import decode, if_spike_tokens, token_code
+
+
+def _unit(c=16, o=6, salient=None, tm=2, L=4, seed=0):
+    g = torch.Generator().manual_seed(seed)
+    w = torch.randn(o, c, generator=g)
+    b = torch.randn(o, generator=g)
+    if salient is None:
+        salient = torch.zeros(2, c, dtype=torch.bool)
+        salient[:, :3] = True
+    return SpikeLinear(w, b, salient, (("lin", 0, o),), tm, L), w, b
+
+
+def test_output_is_decoded_branches_times_their_own_weight_columns():
+    unit, w, b = _unit()
+    x = torch.randn(1, 5, 16) * 2 + 1.0  # positive offset: the zero point matters
+    y = unit(x)[0]
+    ref = b.clone().expand(5, -1).clone()
+    for idx, steps in ((torch.arange(3, 16), 1), (torch.arange(3), 2)):
+        xb = x[0][:, idx]
+        r, v_th, z = token_code(xb, 4)
+        ref += decode(if_spike_tokens(r, steps, 4), v_th, z) @ w[:, idx].t()
+    assert torch.allclose(y, ref, atol=1e-4)
+    # the double-counted zero point (rowsum over all channels in each branch, SpikeLLM bug 3) differs
+    z_all = x[0].amin(1)
+    assert (y - (ref + z_all[:, None] * w[:, :3].sum(1))).abs().max() > 1e-2
+
+
+def test_more_levels_converge_to_the_dense_layer():
+    errs = []
+    for L in (2, 8, 64):
+        unit, w, b = _unit(L=L)
+        x = torch.randn(2, 7, 16)
+        errs.append(float((unit(x) - (x @ w.t() + b)).pow(2).mean()))
+    assert errs[0] > errs[1] > errs[2]
+
+
+def test_each_token_uses_its_modality_channel_set():
+    c = 16
+    salient = torch.zeros(2, c, dtype=torch.bool)
+    salient[1] = True  # visual tokens: every channel gets T' steps, text tokens: one step
+    unit, w, b = _unit(c=c, salient=salient, tm=8, L=2)
+    x = torch.randn(1, 40, c)
+    mask = torch.zeros(1, 40, dtype=torch.bool)
+    mask[:, :20] = True
+    with modality.use_modality(mask):
+        y = unit(x)
+    dense = x @ w.t() + b
+    err_vis = (y - dense)[0, :20].pow(2).mean()
+    err_txt = (y - dense)[0, 20:].pow(2).mean()
+    assert err_vis < err_txt / 4
+    unit.clear()
+    with modality.use_modality(torch.ones(1, 40, dtype=torch.bool)):
+        y_all_vis = unit(x)
+    assert torch.allclose(y_all_vis[0, :20], y[0, :20], atol=1e-5)
+
+
+def test_popcount_hand_counted():
+    s = torch.tensor([0.0, 1.0, 2.0, 3.0, 4.0, 7.0, 8.0])
+    assert int(popcount(s, 8)) == 0 + 1 + 1 + 2 + 1 + 3 + 1
+
+
+def test_recorded_counts_hand_checked():
+    unit, w, b = _unit(c=4, o=3, salient=torch.zeros(2, 4, dtype=torch.bool), tm=1, L=4)
+    x = torch.tensor([[[0.0, 1.0, 2.0, 4.0]]])  # z = 0, range 4, V_th = 1: spikes 0, 1, 2, 4
+    unit.record = True
+    y = unit(x)
+    assert torch.allclose(y, x @ w.t() + b, atol=1e-5)
+    st = unit.stats
+    assert st["tokens"] == 1 and st["slots"] == 4 and st["events"] == 3 and st["fine_spikes"] == 7
+    assert st["sops"] == (1 + 1 + 1) * 3  # popcount(1) + popcount(2) + popcount(4), fan-out 3
+    assert st["extra_macs"] == 2 * 3
