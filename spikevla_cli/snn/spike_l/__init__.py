@@ -1,10 +1,10 @@
 """Spike-L: the multimodal spiking LLM (docs/spike_l.md). Converts an HF causal LM built from nn.Linear.
 
-    from spikevla_cli.snn.spike_l import SpikeLConfig, convert_llm, recording
-    snn = convert_llm(llm, calibration_batches, SpikeLConfig())
-    with recording(snn) as rec:
-        snn(input_ids=ids, modality_mask=visual)
-    rec.layer_stats(), rec.block_stats()
+from spikevla_cli.snn.spike_l import SpikeLConfig, convert_llm, recording
+snn = convert_llm(llm, calibration_batches, SpikeLConfig())
+with recording(snn) as rec:
+    snn(input_ids=ids, modality_mask=visual)
+rec.layer_stats(), rec.block_stats()
 """
 
 from spikevla_cli.snn.spike_l.config import SpikeLConfig

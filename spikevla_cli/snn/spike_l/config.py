@@ -80,7 +80,9 @@ class SpikeLConfig:
         if not 0.0 <= float(self.salient_fraction) <= 1.0:
             raise SpikevlaError(f"spike_l.salient_fraction={self.salient_fraction}: must lie in [0, 1]")
         if self.allocation not in ALLOCATIONS:
-            raise SpikevlaError(f"spike_l.allocation={self.allocation}: expected one of {', '.join(ALLOCATIONS)}")
+            raise SpikevlaError(
+                f"spike_l.allocation={self.allocation}: expected one of {', '.join(ALLOCATIONS)}"
+            )
         if not 0.0 < float(self.alpha) <= 1.0:
             raise SpikevlaError(f"spike_l.alpha={self.alpha}: the leak must lie in (0, 1]")
         if float(self.beta) < 0.0:

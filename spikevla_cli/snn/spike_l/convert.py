@@ -58,13 +58,17 @@ def find_blocks(model: nn.Module) -> nn.ModuleList:
 def _batches(calibration: Sequence | Iterable) -> list[dict]:
     batches = list(calibration) if not isinstance(calibration, Mapping) else [calibration]
     if not batches:
-        raise SpikevlaError("spike_l.calibration: zero calibration batches; need at least one batch of prompts")
+        raise SpikevlaError(
+            "spike_l.calibration: zero calibration batches; need at least one batch of prompts"
+        )
     out = []
     for b in batches:
         if isinstance(b, torch.Tensor):
             b = {"input_ids": b}
         if not isinstance(b, Mapping) or not ({"input_ids", "inputs_embeds"} & set(b)):
-            raise SpikevlaError("spike_l.calibration: each batch must be a dict with input_ids or inputs_embeds")
+            raise SpikevlaError(
+                "spike_l.calibration: each batch must be a dict with input_ids or inputs_embeds"
+            )
         out.append(dict(b))
     return out
 
@@ -196,14 +200,24 @@ def _convert_block(block: nn.Module, inputs: list[list], cfg: SpikeLConfig) -> N
         weight = torch.cat([lin.weight.detach() for lin in lins], 0)
         if any(lin.bias is not None for lin in lins):
             bias = torch.cat(
-                [lin.bias.detach() if lin.bias is not None else weight.new_zeros(lin.out_features) for lin in lins]
+                [
+                    lin.bias.detach() if lin.bias is not None else weight.new_zeros(lin.out_features)
+                    for lin in lins
+                ]
             )
         else:
             bias = None
         if quantise:
             gs = group_size_for(weight.shape[1], cfg.weight_group_size)
             if cfg.second_order == "on":
-                weight = gptq(weight, st["h"], cfg.weight_bits, gs, cfg.damp, salient_fraction=cfg.salient_weight_fraction)
+                weight = gptq(
+                    weight,
+                    st["h"],
+                    cfg.weight_bits,
+                    gs,
+                    cfg.damp,
+                    salient_fraction=cfg.salient_weight_fraction,
+                )
             else:
                 weight = rtn(weight, cfg.weight_bits, gs)
         col_norm2 = weight.float().pow(2).sum(0)
@@ -212,7 +226,9 @@ def _convert_block(block: nn.Module, inputs: list[list], cfg: SpikeLConfig) -> N
         for n, lin in zip(names, lins, strict=True):
             members.append((n, start, start + lin.out_features))
             start += lin.out_features
-        unit = SpikeLinear(weight, bias, masks, tuple(members), cfg.merged_steps, cfg.merge_window, cfg.alpha, cfg.beta)
+        unit = SpikeLinear(
+            weight, bias, masks, tuple(members), cfg.merged_steps, cfg.merge_window, cfg.alpha, cfg.beta
+        )
         for n, s, e in members:
             _set(block, n, MemberLinear(unit, s, e))
 

@@ -102,7 +102,9 @@ def gptq(
         err = torch.zeros_like(w1)
         for j in range(i2 - i1):
             col = i1 + j
-            if col % g == 0:  # a group wider than the block (per-row grid) starts at column 0: nothing updated yet
+            if (
+                col % g == 0
+            ):  # a group wider than the block (per-row grid) starts at column 0: nothing updated yet
                 src = w1[:, j : j + g] if j + g <= i2 - i1 else torch.cat([w1[:, j:], w[:, i2 : col + g]], 1)
                 scale, lo = _grid(src, bits)
             wj = w1[:, j]

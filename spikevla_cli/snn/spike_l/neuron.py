@@ -55,9 +55,34 @@ def if_spike_tokens(r: torch.Tensor, merged_steps: int, merge_window: int) -> to
     Returns:
         s: (T_c', n, C) float with integer values in {0..L}.
     """
+    if merged_steps == 1:
+        return torch.floor_(r * merge_window + INITIAL_POTENTIAL).unsqueeze(0)
     k = torch.arange(0, merged_steps + 1, dtype=r.dtype, device=r.device) * merge_window
     counts = torch.floor(k.view(-1, 1, 1) * r.unsqueeze(0) + INITIAL_POTENTIAL)  # N(t' L), t' = 0..T_c'
     return counts[1:] - counts[:-1]
+
+
+def if_spikes_into(
+    out: torch.Tensor,
+    x: torch.Tensor,
+    lo: torch.Tensor,
+    rng: torch.Tensor,
+    merged_steps: int,
+    merge_window: int,
+) -> torch.Tensor:
+    """:func:`if_spike_tokens` of ``token_code(x)`` written into ``out`` (n, T_c' * k), step-major columns.
+
+    The same closed form, fused for speed: with u = L r = (x - z) L / range, N(j L) = floor(j u + 1/2).
+    Args: x (n, k) branch inputs, lo/rng (n,) their per-token minimum and range.
+    """
+    a = merge_window / rng
+    if merged_steps == 1:  # N(L) = floor(u + 1/2): one fused multiply-add, one floor
+        return torch.addcmul((INITIAL_POTENTIAL - lo * a)[:, None], x, a[:, None], out=out).floor_()
+    u = torch.addcmul((-lo * a)[:, None], x, a[:, None])  # u = L r in [0, L]
+    j = torch.arange(0, merged_steps + 1, dtype=u.dtype, device=u.device).view(-1, 1, 1)
+    counts = torch.floor_(j * u.unsqueeze(0) + INITIAL_POTENTIAL)  # N(j L), j = 0..T_c'
+    out.unflatten(1, (merged_steps, x.shape[1])).copy_((counts[1:] - counts[:-1]).permute(1, 0, 2))
+    return out
 
 
 def lif_spike_tokens(

@@ -76,7 +76,9 @@ def quantize_int4(
 
 def int4_memory_mb(model: nn.Module) -> float:
     """MiB with the block Linears at 4 bits plus a 16-bit scale and minimum per group; the rest at its dtype."""
-    quantised = {id(m.weight) for b in conv.find_blocks(model) for m in b.modules() if isinstance(m, nn.Linear)}
+    quantised = {
+        id(m.weight) for b in conv.find_blocks(model) for m in b.modules() if isinstance(m, nn.Linear)
+    }
     bits = 0.0
     for p in [*model.parameters(), *model.buffers()]:
         if id(p) in quantised:

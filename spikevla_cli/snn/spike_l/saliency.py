@@ -40,7 +40,11 @@ class SaliencyStats:
             self.count[0] += x2.shape[0]
             return
         ids = ids.to(x2.device)
-        self.sq += torch.zeros(NUM_MODALITIES, x2.shape[1], dtype=x2.dtype, device=x2.device).index_add_(0, ids, x2).cpu()
+        self.sq += (
+            torch.zeros(NUM_MODALITIES, x2.shape[1], dtype=x2.dtype, device=x2.device)
+            .index_add_(0, ids, x2)
+            .cpu()
+        )
         self.count += torch.bincount(ids, minlength=NUM_MODALITIES).to(torch.float64).cpu()
 
     def scores(self, col_norm2: torch.Tensor) -> torch.Tensor:

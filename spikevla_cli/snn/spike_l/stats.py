@@ -121,7 +121,10 @@ class Recording:
         blocks: dict[str, dict] = {}
         for name, u in self.units:
             key = name.split(".self_attn")[0].split(".mlp")[0]
-            b = blocks.setdefault(key, {"block": key, "slots": 0, "events": 0, "fine": 0, "channel_tokens": 0, "L": u.merge_window})
+            b = blocks.setdefault(
+                key,
+                {"block": key, "slots": 0, "events": 0, "fine": 0, "channel_tokens": 0, "L": u.merge_window},
+            )
             st = u.stats
             b["slots"] += st["slots"]
             b["events"] += st["events"]

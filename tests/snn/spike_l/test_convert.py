@@ -40,7 +40,11 @@ def test_error_falls_with_timesteps_and_salient_fraction(llama):
         snn = convert_llm(llama, cal, SpikeLConfig(weight_bits=None, **kw))
         return _rel_err(snn(**test).logits, ref)
 
-    assert err(timesteps=8, merge_window=4) > err(timesteps=32, merge_window=16) > err(timesteps=128, merge_window=64)
+    assert (
+        err(timesteps=8, merge_window=4)
+        > err(timesteps=32, merge_window=16)
+        > err(timesteps=128, merge_window=64)
+    )
     assert err(salient_fraction=0.0) > err(salient_fraction=0.5) > err(salient_fraction=1.0)
 
 
@@ -49,8 +53,10 @@ def test_second_order_beats_round_to_nearest_on_calibration_prompts(llama):
     ref = [llama(input_ids=b["input_ids"]).logits for b in cal]
 
     def err(mode):
-        snn = convert_llm(llama, cal, SpikeLConfig(weight_bits=3, second_order=mode, timesteps=64, merge_window=32))
-        return sum(_rel_err(snn(**b).logits, r) for b, r in zip(cal, ref))
+        snn = convert_llm(
+            llama, cal, SpikeLConfig(weight_bits=3, second_order=mode, timesteps=64, merge_window=32)
+        )
+        return sum(_rel_err(snn(**b).logits, r) for b, r in zip(cal, ref, strict=True))
 
     assert err("on") < err("off")
 

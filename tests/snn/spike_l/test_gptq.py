@@ -16,7 +16,9 @@ def _naive_obs(w: torch.Tensor, h: torch.Tensor, bits: int, damp: float) -> torc
     scale = (hi - lo) / (2**bits - 1)
     q = torch.zeros_like(w)
     for j in range(cin):
-        q[:, j] = (torch.clamp(torch.round((w[:, j : j + 1] - lo) / scale), 0, 2**bits - 1) * scale + lo)[:, 0]
+        q[:, j] = (torch.clamp(torch.round((w[:, j : j + 1] - lo) / scale), 0, 2**bits - 1) * scale + lo)[
+            :, 0
+        ]
         err = (w[:, j] - q[:, j]) / hinv[j, j]
         w[:, j:] -= err[:, None] * hinv[j, j:][None, :]
         hinv = hinv - hinv[:, j : j + 1] @ hinv[j : j + 1, :] / hinv[j, j]

@@ -69,3 +69,15 @@ def test_leak_loses_spikes_and_hyperpolarisation_reduces_them():
     assert lif_spike_tokens(r, 2, 8, alpha=0.8, beta=1.0).sum() < base
     assert lif_spike_tokens(r, 2, 8, alpha=1.0, beta=1.5).sum() < base
     assert torch.equal(spike_tokens(r, 2, 8, alpha=0.9), lif_spike_tokens(r, 2, 8, alpha=0.9))
+
+
+def test_fused_writer_equals_the_closed_form():
+    from spikevla_cli.snn.spike_l.neuron import if_spikes_into
+
+    x = torch.randn(30, 7, dtype=torch.float64)
+    for tm, L in ((1, 8), (3, 4)):
+        r, v_th, z = token_code(x, L)
+        out = torch.empty(30, 2 + tm * 7, dtype=torch.float64)[:, 1 : 1 + tm * 7]  # a strided slice
+        if_spikes_into(out, x, z, v_th * L, tm, L)
+        ref = if_spike_tokens(r, tm, L).permute(1, 0, 2).reshape(30, -1)
+        assert (out != ref).sum() <= 1  # the fused arithmetic may round one exact boundary the other way

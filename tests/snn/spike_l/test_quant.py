@@ -25,7 +25,10 @@ def test_rtn_and_gptq_quantise_block_linears_only(llama):
     ref = [llama(input_ids=b["input_ids"]).logits for b in cal]
 
     def err(m):
-        return sum(float((m(input_ids=b["input_ids"]).logits - r).pow(2).mean()) for b, r in zip(cal, ref))
+        return sum(
+            float((m(input_ids=b["input_ids"]).logits - r).pow(2).mean())
+            for b, r in zip(cal, ref, strict=True)
+        )
 
     assert 0 < err(gptq) < err(rtn)  # on the calibration prompts GPTQ's objective is met
     assert int4_memory_mb(rtn) < 0.75 * int4_memory_mb(llama) / 1.0 + 1.0

@@ -1,7 +1,5 @@
 """Operation accounting of Spike-L and its ANN: exact MAC counts, steps per channel, energy, memory."""
 
-import torch
-
 from spikevla_cli.energy import dense_macs
 from spikevla_cli.snn.spike_l import SpikeLConfig, ann_layer_stats, convert_llm, energy, memory_mb, recording
 from tests.snn.spike_l.conftest import batches
