@@ -4,8 +4,8 @@ Linear-layer conversion (paper eq. linear_step): the layer runs unchanged on the
 neuron's output has bias 0, the layer's own bias appears in every slot and the next unit takes it from the
 bias pass (slot 0) as its initial state -- "the bias moved into the initial membrane potential".
 
-Per-step statistics (DCGS SOPMonitor semantics, notes/conversion.md sec. 1.8), recorded when the time context
-asks for them: SOP_t = sum over nonzero (graded) input spikes of their fan-out; dense MACs = the ANN layer's.
+Per-step statistics (DCGS SOPMonitor semantics, docs/convert.md "Operation counts"), recorded when the time
+context asks for them: SOP_t = sum over nonzero (graded) input spikes of their fan-out; dense MACs = the ANN layer's.
 """
 
 from __future__ import annotations
@@ -153,14 +153,21 @@ class SpikingMatMul(_Recorder):
             return tc.fold(out).to(a.dtype)
 
     def _record(self, a: torch.Tensor, b: torch.Tensor, ctx: tc.TimeContext) -> None:
+        """Event-driven SOPs of the update a[t] c_b[t-1] + c_a[t-1] b[t] + a[t] b[t] / t (docs/convert.md,
+        "Operation counts of the product units"): a spike a[t][n, k] accumulates row k of c_b[t-1] into
+        output row n, one SOP per *nonzero* entry of that row (zeros are skipped, as an event-driven chip and
+        DCGS's SOPMonitor do); likewise b[t][k, m] with column k of c_a[t-1]; a[t] b[t] costs one SOP per
+        coincidence a[t][n, k] != 0 != b[t][k, m]. Shapes (T+1, B, ..., N, K) and (T+1, B, ..., K, M)."""
         n, k, m = a.shape[-2], a.shape[-1], b.shape[-1]
         per_image_products = a[0].numel() // (ctx.batch * n * k)
         dense = per_image_products * n * k * m
-        nza, nzb = a[1:] != 0, b[1:] != 0
-        # a[t] b[t] / t term: spike-spike coincidences, sum_k (#nonzero a in column k) * (#nonzero b in row k).
-        coinc = (nza.sum(-2, dtype=torch.float64) * nzb.sum(-1, dtype=torch.float64)).flatten(1).sum(1)
-        # a[t] c_b[t-1] and c_a[t-1] b[t]: each spike fans out to M (resp. N) outputs; c[0] = 0 at t = 1
-        # because the operands are neuron outputs (bias 0), so these terms start at t = 2.
-        cross = _nnz_steps(a) * m + _nnz_steps(b) * n
-        cross[0] = 0.0
+        nza, nzb = (a[1:] != 0).to(torch.float64), (b[1:] != 0).to(torch.float64)
+        spikes_a_k = nza.sum(-2)  # (T, B, ..., K): spikes of a per inner index k
+        spikes_b_k = nzb.sum(-1)  # (T, B, ..., K)
+        coinc = (spikes_a_k * spikes_b_k).flatten(1).sum(1)
+        # running means before step t: c[0] = 0 (operands are neuron outputs), c[t-1] for t >= 2
+        ca, cb = tc.running_means(a)[:-1], tc.running_means(b)[:-1]
+        row_nnz_cb = (cb[..., :, :] != 0).sum(-1, dtype=torch.float64)  # (T, B, ..., K): nonzeros of c_b[k, :]
+        col_nnz_ca = (ca != 0).sum(-2, dtype=torch.float64)  # (T, B, ..., K): nonzeros of c_a[:, k]
+        cross = (spikes_a_k * row_nnz_cb + spikes_b_k * col_nnz_ca).flatten(1).sum(1)
         self._add(coinc + cross, ctx.batch, dense)
