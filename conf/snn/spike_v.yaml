@@ -1,4 +1,4 @@
-# Spike-V neuron and conversion settings for `spikevla convert` (DCGS-style differential coding, notes/conversion.md).
+# Spike-V neuron and conversion settings for `spikevla convert` (DCGS-style differential coding, docs/convert.md).
 timesteps: [2, 4, 6, 8, 10, 12, 14, 16]   # T grid of the paper's tab:ann2sn; one causal run at max(T) covers all
 percentile: 99.9              # threshold percentile of |neuron input| (DCGS ViT recipe "99.9%")
 threshold_scale: 8.0          # theta = 8 x percentile (DCGS converter.py hard-codes scale = 8)

@@ -2,7 +2,7 @@
 
 theta = threshold_scale * P_p(|x|), where x is the neuron's input in the ANN (a Linear/Conv2d input or a
 matmul operand) and P_p its p-th percentile, per tensor or per channel. DCGS's transformer recipe is
-p = 99.9, per "channel", scale 8 with 6 levels (levels 8P .. P/4; notes/conversion.md sec. 1.7). Unlike DCGS,
+p = 99.9, per "channel", scale 8 with 6 levels (levels 8P .. P/4; docs/convert.md "Thresholds"). Unlike DCGS,
 (a) "channel" is the feature channel (last dim of (B, N, C) tokens, dim 1 of conv inputs, the head of
 (B, H, N, d) attention operands), not the token index; (b) the percentile is a true quantile of a bounded
 uniform subsample over all calibration batches (torch.kthvalue; torch.quantile refuses > 2^24 elements),

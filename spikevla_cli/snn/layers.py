@@ -167,7 +167,9 @@ class SpikingMatMul(_Recorder):
         coinc = (spikes_a_k * spikes_b_k).flatten(1).sum(1)
         # running means before step t: c[0] = 0 (operands are neuron outputs), c[t-1] for t >= 2
         ca, cb = tc.running_means(a)[:-1], tc.running_means(b)[:-1]
-        row_nnz_cb = (cb[..., :, :] != 0).sum(-1, dtype=torch.float64)  # (T, B, ..., K): nonzeros of c_b[k, :]
+        row_nnz_cb = (cb[..., :, :] != 0).sum(
+            -1, dtype=torch.float64
+        )  # (T, B, ..., K): nonzeros of c_b[k, :]
         col_nnz_ca = (ca != 0).sum(-2, dtype=torch.float64)  # (T, B, ..., K): nonzeros of c_a[:, k]
         cross = (spikes_a_k * row_nnz_cb + spikes_b_k * col_nnz_ca).flatten(1).sum(1)
         self._add(coinc + cross, ctx.batch, dense)

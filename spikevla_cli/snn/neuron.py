@@ -1,6 +1,6 @@
 """Differential multi-threshold (MT) spiking neuron, the unit in front of every linear/conv/matmul input.
 
-Dynamics (paper eq. diff_spiking_neuron_theta; DCGS MTH_diff_line, notes/conversion.md sec. 1.3), per step t >= 1
+Dynamics (paper eq. diff_spiking_neuron_theta; DCGS MTH_diff_line; derivation in docs/convert.md), per step t >= 1
 with input increment x[t] and graded output spike s[t] = theta * z[t]:
 
     I[t]   = c_r[t] + x[t]                        c_r[1] = b (the input's bias: initial membrane state)

@@ -3,7 +3,7 @@
 A spiking model of horizon T runs ONE forward pass on a batch of (T+1)*B samples, time-major:
 slot 0 is the *bias pass* (the input is all zeros, so every constant of the network -- biases, position
 embeddings, probe/cls tokens, attention masks -- shows up there), slot 1 carries the input, slots 2..T carry
-zero input increments (DCGS "diff_rate" protocol, notes/conversion.md sec. 1.2).
+zero input increments (DCGS "diff_rate" protocol; docs/convert.md "Time protocol").
 
 Wire convention, for any tensor s flowing between units, viewed as s[0..T] of shape (T+1, B, ...):
   bias b = s[0], increments d[t] = s[t] - s[0] (t >= 1), decoded value c[t] = b + sum_{i<=t} d[i] / i.
