@@ -53,7 +53,8 @@ def product_wire(
         a: wire (T+1, B, ..., N, K); b: wire (T+1, B, ..., K, M) (bias in slot 0, increments after).
         mode: "expand" evaluates the event-driven three-term update per step (batched over t);
             "telescoped" evaluates t * (P[t] - P[t-1]) with P[t] = c_a[t] @ c_b[t] (one matmul per step).
-            Both give the same numbers up to rounding (tests check it); telescoped is ~3x cheaper.
+            Both give the same numbers up to rounding per unit (tests check it); end to end the rounding
+            flips spikes downstream, so whole-model outputs differ (docs/convert.md); telescoped is ~3x cheaper.
         zero_bias: both operands are neuron outputs (slot 0 is exactly 0), which skips the bias terms.
     Returns:
         Wire (T+1, B, ..., N, M): bias c_a[0] @ c_b[0], increments as above.
