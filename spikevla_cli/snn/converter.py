@@ -105,7 +105,7 @@ class ConversionConfig:
     percentile: float = 99.9
     granularity: str = "per_channel"
     max_samples: int = 2**20
-    product_mode: str = "telescoped"  # telescoped | expand (equal per unit, not end to end; expand: 3 matmuls)
+    product_mode: str = "telescoped"  # telescoped | expand (equal per unit only; expand: 3 matmuls)
     quantizer: str = "mt"  # mt | identity (exactness checks only)
     allow_unconverted: list[str] = field(default_factory=list)  # aten op names allowed outside units
 
