@@ -24,12 +24,20 @@ class Stage:
     task: str
     help: str
     overrides: tuple[str, ...] = ()
+    config_path: str = CONFIG_PATH  # a stage with its own groups puts its directory first (conf/finetune)
 
 
 # name -> Stage, or name -> {positional benchmark -> Stage} for commands like `spikevla eval r2r`.
 STAGES: dict[str, Stage | dict[str, Stage]] = {
     "convert": Stage(
         "convert", "convert", "spikevla_cli.stages.convert:run", "Spike-V: ANN->SNN vision encoder conversion"
+    ),
+    "finetune": Stage(
+        "finetune",
+        "finetune",
+        "spikevla_cli.stages.finetune:run",
+        "VLA SFT: NaVILA-style SigLIP + projector + Llama on oracle trajectories",
+        config_path=CONFIG_PATH + ".finetune",
     ),
     "train-policy": Stage(
         "train-policy",

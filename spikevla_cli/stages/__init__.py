@@ -14,7 +14,7 @@ from collections.abc import Sequence
 import hydra
 from omegaconf import DictConfig
 
-from spikevla_cli.cli import CONFIG_PATH, Stage, load_task
+from spikevla_cli.cli import Stage, load_task
 from spikevla_cli.errors import SpikevlaError
 
 log = logging.getLogger(__name__)
@@ -46,7 +46,7 @@ def execute(stage: Stage, cfg: DictConfig) -> dict[str, float]:
 def hydra_entry(stage: Stage, args: Sequence[str]) -> None:
     """Hand argv to a ``hydra.main`` bound to the stage's primary config."""
 
-    @hydra.main(version_base="1.3", config_path=CONFIG_PATH, config_name=stage.config)
+    @hydra.main(version_base="1.3", config_path=stage.config_path, config_name=stage.config)
     def _main(cfg: DictConfig) -> float | None:
         metrics = execute(stage, cfg)
         key = cfg.get("optimized_metric")  # lets Hydra sweepers (optuna, nevergrad) optimise a metric

@@ -48,6 +48,8 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     episodes, scenes_dir = select(bench.episodes, cfg.eval.episodes), bench.scenes_dir
     metrics_kw = metrics_kwargs(cfg)
     agent = build_agent(cfg.agent)
+    if hasattr(agent, "prepare"):  # agents that learn from the train split (blind_prior)
+        agent.prepare(bench.data_dir, bench.scenes_dir)
     env = make_env(cfg, bench, episodes)
     out = tracker.output_dir / "episodes.jsonl"
     try:

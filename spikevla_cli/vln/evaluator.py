@@ -103,6 +103,8 @@ def run_episode(
     rec["reference_locations"] = ep.gt_locations or []
     if hasattr(agent, "episode_energy_j"):
         rec["energy_j"] = float(agent.episode_energy_j())
+    if hasattr(agent, "episode_stats"):  # model agents: invalid_actions, vision_calls_per_step
+        rec.update(agent.episode_stats())
     if hasattr(env, "episode_stats"):
         rec.update(env.episode_stats())
     return rec

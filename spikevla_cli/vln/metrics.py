@@ -167,6 +167,8 @@ LEGGED_KEYS = {
     "collisions": "collisions",
     "lin_vel_error": "lin_vel_error",
     "ang_vel_error": "ang_vel_error",
+    "invalid_actions": "invalid_actions",  # agent=vla: unparseable answers per episode
+    "vision_calls_per_step": "vision_calls_per_step",
 }
 
 

@@ -1,0 +1,23 @@
+# Embedded SFT data for `spikevla finetune` (data=embedded): oracle rollouts in the generated MuJoCo houses.
+# Larger train sets: `python scripts/gen_embedded_vln.py --out <dir> --seed <s> --train-houses N ...` (see docs/vla.md).
+name: embedded
+train_dirs: [data/vln/embedded]   # R2R-CE-format folders with {split}/ and scenes/ (add generated ones here)
+split: train
+episodes: null                # first N train episodes over train_dirs (null: all)
+eval_dir: data/vln/embedded   # teacher-forced eval samples (eval/loss, eval/action_accuracy)
+eval_split: val_unseen
+eval_episodes: 30             # episodes of eval_split rolled out for the eval samples (0: no eval)
+eval_samples: 512             # a fixed random subset of their decision points
+noise: [0.0, 0.2]             # one oracle rollout per level and episode; level = P(random move instead of the label)
+stop_duplicates: 2            # stop samples repeated (NaVILA: RxR stops 5x)
+max_steps: 500                # primitive steps per rollout (VLN-CE MAX_EPISODE_STEPS)
+cache_dir: ~/.cache/spikevla/vla_sft   # rendered frames + samples, keyed by everything above
+shard_episodes: 250           # rollouts per cache shard (an interrupted build resumes at the shard)
+sensor:                       # conf/benchmark/embedded.yaml task (VLN-CE R2R), rendered smaller:
+  width: 96                   # 96 px resized to 64 differs from 224 px resized to 64 by 0.5/255 mean |dpx|
+  height: 96                  # (docs/vla.md) at a quarter of the render time
+  hfov: 90
+  position_y: 1.25
+  forward_step: 0.25
+  turn_angle: 15
+  radius: 0.1

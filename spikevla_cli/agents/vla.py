@@ -1,0 +1,155 @@
+"""``agent=vla``: the fine-tuned VLA in closed loop (discrete VLN-CE actions or, in legged mode, the Go2).
+
+Per step: the new RGB frame is resized and appended to the episode's history. When no primitive is queued the
+VLA is queried with NaVILA's layout (7 linspace-sampled history frames + the current one, then the prompt);
+frame tokens come from a per-episode cache, so each frame goes through the vision tower at most once
+(``vision_calls_per_step <= 1``). The answer is parsed into a :class:`~spikevla_cli.vla.actions.NavAction`
+whose primitives are queued and drained without re-querying (NaVILA's evaluator). Unparseable answers take
+the parser's deterministic fallback and are counted in ``invalid_actions``. Energy per episode: dense MACs of
+every vision and LLM call (``torch`` FlopCounter, once per sequence length) x E_MAC of ``energy`` (ANN).
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from pathlib import Path
+
+import torch
+
+from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.vla.actions import STOP, parse_action
+from spikevla_cli.vla.prompt import build_ids, history_indices
+
+log = logging.getLogger(__name__)
+
+
+class VLAAgent:
+    """Closed-loop VLA agent. ``instructions='shuffled'``: each episode gets another episode's instruction
+    (the one ``len(split) // 2`` places further in the split), the ablation that shows the text is read."""
+
+    name = "vla"
+
+    def __init__(self, checkpoint: str, device: str = "cpu", spiking: bool = False, instructions: str = "own",
+                 split: str = "val_unseen", torch_threads: int | None = 1, e_mac_pj: float = 4.6):  # fmt: skip
+        from spikevla_cli.runtime import resolve_device
+        from spikevla_cli.vla.model import NavilaVLA
+
+        if spiking not in (False, None, "false", "off"):
+            raise SpikevlaError(
+                "agent.spiking=true: the spiking LLM (Spike-L) is not available yet; use agent.spiking=false"
+            )
+        if instructions not in ("own", "shuffled"):
+            raise SpikevlaError(f"agent.instructions={instructions}: choose own or shuffled")
+        if not checkpoint:
+            raise SpikevlaError("agent.checkpoint=null: give a VLA directory written by spikevla finetune")
+        if torch_threads:
+            torch.set_num_threads(int(torch_threads))
+        from spikevla_cli.vln.benchmark import resolve_path  # cwd first, then the project root
+
+        path = resolve_path(str(checkpoint))
+        if not Path(path).is_dir():
+            raise SpikevlaError(f"agent.checkpoint={checkpoint}: no such directory")
+        self.vla = NavilaVLA.from_pretrained(path, device=resolve_device(device))
+        self.meta, self.mode, self.split = self.vla.meta, instructions, str(split)
+        self.e_mac = float(e_mac_pj) * 1e-12
+        self._swap: dict[str, str] = {}
+        self._llm_macs: dict[int, int] = {}
+        self._vision_macs: int | None = None
+        self._black = None
+        self.totals = {"vision_calls": 0, "steps": 0, "queries": 0}
+
+    def prepare(self, data_dir, scenes_dir) -> None:
+        """Called by the eval stage: the instruction pool of ``split`` for ``instructions='shuffled'``."""
+        if self.mode != "shuffled":
+            return
+        from spikevla_cli.vln.dataset import load_r2r
+
+        eps, _ = load_r2r(data_dir, self.split)
+        n = len(eps)
+        if n < 2:
+            raise SpikevlaError(f"agent.instructions=shuffled: split {self.split} has fewer than 2 episodes")
+        self._swap = {e.episode_id: eps[(i + n // 2) % n].instruction_text for i, e in enumerate(eps)}
+
+    # ---- episode ----------------------------------------------------------------------------------------
+    def reset(self, episode) -> None:
+        text = episode.instruction_text
+        if self.mode == "shuffled":
+            if episode.episode_id not in self._swap:
+                raise SpikevlaError(
+                    f"agent.instructions=shuffled: episode {episode.episode_id} not in {self.split}"
+                )
+            text = self._swap[episode.episode_id]
+        self.ids = build_ids(self.vla.tokenizer, self.meta.prompt, text, self.meta.frames)
+        self.frames: list[torch.Tensor] = []
+        self.tokens: dict[int, torch.Tensor] = {}
+        self.queue: list[int] = []
+        self.stats = {"invalid_actions": 0, "vision_calls": 0, "steps": 0, "queries": 0, "macs": 0}
+        self.last_text = ""
+
+    def act(self, observations: dict) -> int:
+        from spikevla_cli.vla.model import resize_uint8
+
+        if "rgb" not in observations:
+            raise SpikevlaError("agent=vla: the backend gives no rgb observation (set backend.render=true)")
+        self.frames.append(resize_uint8(observations["rgb"], self.meta.image_size))
+        self.stats["steps"] += 1
+        if not self.queue:
+            action = self._query()
+            self.queue = list(action.primitives)
+        return self.queue.pop(0) if self.queue else STOP
+
+    def _query(self):
+        cur = len(self.frames) - 1
+        idx = history_indices(cur, self.meta.frames) + [cur]
+        todo = sorted({i for i in idx if i >= 0 and i not in self.tokens})
+        with torch.no_grad():
+            if todo:  # one tower call for the frames never seen (in closed loop: only the current one)
+                out = self.vla.encode_frames(torch.stack([self.frames[i] for i in todo]))
+                self.tokens.update(zip(todo, out, strict=True))
+                self.stats["vision_calls"] += len(todo)
+                self.stats["macs"] += len(todo) * self._frame_macs()
+            if any(i < 0 for i in idx) and self._black is None:
+                s = self.meta.image_size
+                self._black = self.vla.encode_frames(torch.zeros(1, s, s, 3, dtype=torch.uint8))[0]
+            visual = torch.stack([self.tokens[i] if i >= 0 else self._black for i in idx])
+        text = self.vla.answer(self.ids, visual)
+        self.stats["queries"] += 1
+        self.stats["macs"] += self._answer_macs(visual, len(self.vla.tokenizer(text)["input_ids"]) + 1)
+        action = parse_action(text)
+        self.last_text = text
+        if not action.valid:
+            self.stats["invalid_actions"] += 1
+        return action
+
+    # ---- energy -----------------------------------------------------------------------------------------
+    def _frame_macs(self) -> int:
+        if self._vision_macs is None:
+            from spikevla_cli.energy import dense_macs
+
+            s = self.meta.image_size
+            self._vision_macs = dense_macs(self.vla.encode_frames, torch.zeros(1, s, s, 3, dtype=torch.uint8))
+        return self._vision_macs
+
+    def _answer_macs(self, visual: torch.Tensor, new_tokens: int) -> int:
+        """Prefill MACs (measured once per length) + each decoded token at the prefill's per-token cost."""
+        seq = self.vla.expand(self.ids)
+        n = len(seq)
+        if n not in self._llm_macs:
+            from spikevla_cli.energy import dense_macs
+
+            x = torch.tensor([seq], device=self.vla.device)
+            emb = self.vla.embed(x, visual)
+            self._llm_macs[n] = dense_macs(lambda e: self.vla.llm(inputs_embeds=e), emb)
+        prefill = self._llm_macs[n]
+        return prefill + math.ceil(prefill / n) * max(0, new_tokens - 1)
+
+    def episode_energy_j(self) -> float:
+        return self.stats["macs"] * self.e_mac
+
+    def episode_stats(self) -> dict:
+        """Per-episode record fields: ``invalid_actions``, ``vision_calls_per_step``, ``vla_queries``."""
+        steps = max(1, self.stats["steps"])
+        return {"invalid_actions": float(self.stats["invalid_actions"]),
+                "vision_calls_per_step": self.stats["vision_calls"] / steps,
+                "vla_queries": float(self.stats["queries"])}  # fmt: skip

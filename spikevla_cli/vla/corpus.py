@@ -1,0 +1,142 @@
+"""The finetune stage's data (``data`` group): train/eval episodes, the tokenizer corpus, the SFT datasets.
+
+``data=embedded``: R2R-CE-format folders of embedded houses (``data.train_dirs``: the committed benchmark
+and/or larger train sets made with ``scripts/gen_embedded_vln.py``), rolled out and rendered into the SFT
+cache; the eval samples come from ``data.eval_dir``/``data.eval_split`` (the committed val_unseen).
+``data=vlnce``: NaVILA's annotation files (``frames``, ``q``, ``a``) over frames rendered from R2R-CE/RxR-CE
+(see :mod:`spikevla_cli.vla.vlnce_data`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from omegaconf import DictConfig, OmegaConf
+
+from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.vla.actions import ALL_ACTIONS
+
+
+@dataclass
+class EpisodeSet:
+    """Episodes grouped by the folder their scenes live in (scene ids repeat across generated folders)."""
+
+    groups: list[tuple[Path, list]] = field(default_factory=list)  # (data dir, episodes)
+    annotations: list[dict] | None = None  # data=vlnce
+
+    @property
+    def episodes(self) -> list:
+        if self.annotations is not None:
+            return self.annotations
+        return [e for _, eps in self.groups for e in eps]
+
+    @property
+    def instructions(self) -> list[str]:
+        if self.annotations is not None:
+            return [a["q"] for a in self.annotations]
+        return [e.instruction_text for e in self.episodes]
+
+
+def _embedded(dirs: list, split: str, limit) -> EpisodeSet:
+    from spikevla_cli.vln.benchmark import resolve_path
+    from spikevla_cli.vln.dataset import load_r2r
+
+    out, left = EpisodeSet(), None if limit is None else int(limit)
+    if left is not None and left < 1:
+        raise SpikevlaError(f"data.episodes={limit}: must be >= 1 (or null: all)")
+    for d in dirs:
+        if left == 0:
+            break
+        p = resolve_path(str(d))
+        if not (p / split).is_dir():
+            raise SpikevlaError(
+                f"data.train_dirs: {p} has no {split}/ folder (make one with scripts/gen_embedded_vln.py --out {p})"
+            )
+        eps, _ = load_r2r(p, split)
+        eps = [e for e in eps if e.gt_actions]
+        eps = eps if left is None else eps[:left]
+        left = None if left is None else left - len(eps)
+        if eps:
+            out.groups.append((p, eps))
+    if not out.episodes:
+        raise SpikevlaError(f"data.train_dirs={list(dirs)}: no {split} episodes with ground-truth actions")
+    return out
+
+
+def load_data(data: DictConfig) -> tuple[EpisodeSet, EpisodeSet | None]:
+    """(train set, eval set or None) for ``data.name``."""
+    if data.name == "vlnce":
+        from spikevla_cli.vla.vlnce_data import load_annotations
+
+        train = EpisodeSet(annotations=load_annotations(data.root, data.train_file, data.episodes))
+        ev = (
+            EpisodeSet(annotations=load_annotations(data.root, data.eval_file, None))
+            if data.get("eval_file")
+            else None
+        )
+        return train, ev
+    train = _embedded(list(data.train_dirs), str(data.split), data.episodes)
+    ev = None
+    if data.get("eval_dir") and int(data.get("eval_episodes") or 0) > 0:
+        ev = _embedded([data.eval_dir], str(data.eval_split), data.eval_episodes)
+    return train, ev
+
+
+def tokenizer_corpus(model: DictConfig, instructions: list[str]) -> list[str]:
+    """Instructions + the prompt + every action sentence (repeated so their merges are learnt first)."""
+    from spikevla_cli.vla.prompt import NAVILA_PROMPT
+
+    prompt = str(model.get("prompt") or NAVILA_PROMPT).replace("{history}", "").replace("{instruction}", "")
+    n = max(1, len(instructions) // 10)
+    return (
+        list(instructions)
+        + [p for p in prompt.split("<image>") if p.strip()] * n
+        + [a.text() for a in ALL_ACTIONS] * n
+    )
+
+
+def sft_dataset(cfg: DictConfig, episodes: EpisodeSet, vla, train: bool):
+    """The SFT dataset of a split; embedded episodes are rendered into the cache first (once)."""
+    from spikevla_cli.vla.sft_dataset import SFTDataset
+
+    d = cfg.data
+    if d.name == "vlnce":
+        from spikevla_cli.vla.vlnce_data import VLNCEDataset
+
+        return VLNCEDataset(episodes.annotations, d.root, vla, int(d.stop_duplicates) if train else 1)
+    from spikevla_cli.vla.sft_data import build_cache, load_shards
+    from spikevla_cli.vln.sim import DiscreteSim, SimConfig
+
+    s = d.sensor
+    sim_cfg = SimConfig(forward_step=float(s.forward_step), turn_angle=float(s.turn_angle), radius=float(s.radius),
+                        sensor_height=float(s.position_y), width=int(s.width), height=int(s.height),
+                        hfov=float(s.hfov), render=True, shortest_path_sensor=False)  # fmt: skip
+    dirs, instructions, shard_group = [], [], []
+    for g, (root, eps) in enumerate(episodes.groups):
+        spec = {
+            "data_dir": str(root.resolve()),
+            "split": str(d.split if train else d.eval_split),
+            "episodes": [e.episode_id for e in eps],
+            "image_size": int(cfg.model.image_size),
+            "frames": int(cfg.model.frames),
+            "noise": list(d.noise) if train else [0.0],
+            "seed": int(cfg.seed),
+            "max_steps": int(d.max_steps),
+            "sensor": OmegaConf.to_container(s, resolve=True),
+        }
+        shards = build_cache(eps, lambda r=root: DiscreteSim(r / "scenes", sim_cfg), Path(str(d.cache_dir)),
+                             spec, int(d.shard_episodes), bool(cfg.progress))  # fmt: skip
+        dirs += shards
+        shard_group += [g] * len(shards)
+        instructions.append([e.instruction_text for e in eps])
+    frames, samples = load_shards(dirs, int(cfg.model.image_size))
+    # instruction indices are per group: make them global
+    offsets = np.cumsum([0] + [len(x) for x in instructions])
+    samples["instruction"] = samples["instruction"] + offsets[np.asarray(shard_group)[samples["shard"]]]
+    flat = [t for x in instructions for t in x]
+    limit = None if train else d.get("eval_samples")
+    return SFTDataset(
+        frames, samples, flat, vla, int(d.stop_duplicates) if train else 1, limit, int(cfg.seed)
+    )

@@ -1,0 +1,265 @@
+"""The NaVILA-style VLA: HF ``SiglipVisionModel`` -> NaVILA's ``mlp_downsample`` projector -> ``LlamaForCausalLM``.
+
+A checkpoint directory (``save_pretrained``/``from_pretrained``, safetensors, no remote code)::
+
+    vla.json                 frames, image size, prompt, vision layer, projector sizes
+    vision/                  SiglipVisionModel.save_pretrained
+    projector.safetensors    MlpDownsampleProjector weights
+    llm/                     LlamaForCausalLM.save_pretrained (LoRA merged)
+    tokenizer/               the tokenizer (trained here at the embedded default, the LLM's own at full scale)
+
+Shapes: frames ``(N, 3, S, S)`` uint8 -> vision patches ``(N, g*g, C)`` -> projector tokens ``(N, T, D)`` with
+``T = ceil(g/2)**2`` (so400m at 384 px: g = 27, padded to 28, T = 196, NaVILA) -> spliced into the LLM input
+at the prompt's ``<image>`` sentinels.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.vla.prompt import IGNORE, IMAGE_ID, NAVILA_PROMPT
+
+
+@dataclass
+class VLAMeta:
+    """What ``vla.json`` holds besides the sub-models' own configs."""
+
+    frames: int = 8  # history + current (NaVILA num_video_frames)
+    image_size: int = 64
+    prompt: str = NAVILA_PROMPT
+    select_layer: int = -1  # vision hidden state fed to the projector (NaVILA: -2)
+    vision_hidden: int = 256
+    llm_hidden: int = 256
+    max_new_tokens: int = 16  # greedy decoding budget for one answer
+
+
+class MlpDownsampleProjector(nn.Module):
+    """NaVILA's ``mlp_downsample``: pad the g x g patch grid to even, fold 2x2 patches into channels,
+    LayerNorm(4C) -> Linear(4C, D) -> GELU -> Linear(D, D). ``(N, g*g, C) -> (N, ceil(g/2)**2, D)``."""
+
+    def __init__(self, vision_hidden: int, llm_hidden: int):
+        super().__init__()
+        self.norm = nn.LayerNorm(4 * vision_hidden)
+        self.fc1 = nn.Linear(4 * vision_hidden, llm_hidden)
+        self.fc2 = nn.Linear(llm_hidden, llm_hidden)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        n, p, c = x.shape
+        g = math.isqrt(p)
+        if g * g != p:
+            raise SpikevlaError(f"projector: {p} patches do not form a square grid")
+        x = x.view(n, g, g, c)
+        if g % 2:  # NaVILA pads 27 -> 28
+            x = F.pad(x, (0, 0, 0, 1, 0, 1))
+            g += 1
+        x = x.view(n, g // 2, 2, g // 2, 2, c).permute(0, 1, 3, 2, 4, 5).reshape(n, (g // 2) ** 2, 4 * c)
+        return self.fc2(F.gelu(self.fc1(self.norm(x))))
+
+
+def tokens_per_frame(image_size: int, patch_size: int) -> int:
+    """Projector tokens per frame; raises for an image size the patch grid cannot take."""
+    if image_size % patch_size:
+        raise SpikevlaError(f"model.image_size={image_size}: not a multiple of the patch size {patch_size}")
+    g = image_size // patch_size
+    return ((g + 1) // 2) ** 2
+
+
+def preprocess(frames: torch.Tensor, size: int) -> torch.Tensor:
+    """uint8 ``(N, H, W, 3)`` or ``(N, 3, H, W)`` -> SigLIP input ``(N, 3, size, size)`` in [-1, 1].
+
+    Resize: bilinear with antialiasing (what a SigLIP processor's resize does); the SFT cache stores frames
+    already at ``size`` through this same function, so training and closed loop see identical pixels.
+    """
+    if frames.shape[-1] == 3 and frames.shape[1] != 3:
+        frames = frames.permute(0, 3, 1, 2)
+    x = frames.float() / 255.0
+    if x.shape[-1] != size or x.shape[-2] != size:
+        x = F.interpolate(x, size=(size, size), mode="bilinear", antialias=True, align_corners=False)
+    return (x - 0.5) / 0.5  # SigLIP image_mean = image_std = 0.5
+
+
+def resize_uint8(frame, size: int) -> torch.Tensor:
+    """One RGB frame ``(H, W, 3)`` uint8 -> ``(size, size, 3)`` uint8 through :func:`preprocess`'s resize."""
+    t = torch.as_tensor(frame)[None].permute(0, 3, 1, 2).float() / 255.0
+    if t.shape[-1] != size or t.shape[-2] != size:
+        t = F.interpolate(t, size=(size, size), mode="bilinear", antialias=True, align_corners=False)
+    return (t[0].permute(1, 2, 0) * 255.0).round().clamp(0, 255).to(torch.uint8)
+
+
+class NavilaVLA(nn.Module):
+    """Vision tower + projector + causal LM + tokenizer. ``forward`` is the SFT loss; ``answer`` decodes."""
+
+    main_input_name = "input_ids"
+
+    def __init__(self, vision: nn.Module, projector: nn.Module, llm: nn.Module, tokenizer, meta: VLAMeta):
+        super().__init__()
+        self.vision, self.projector, self.llm = vision, projector, llm
+        self.tokenizer, self.meta = tokenizer, meta
+        self.tokens_per_frame = tokens_per_frame(meta.image_size, vision.config.patch_size)
+        size = vision.config.image_size
+        if int(size) != int(meta.image_size):
+            raise SpikevlaError(
+                f"model.image_size={meta.image_size}: the vision tower takes {size} px frames"
+            )
+        n_emb = llm.get_input_embeddings().num_embeddings
+        if len(tokenizer) > n_emb:
+            raise SpikevlaError(f"tokenizer has {len(tokenizer)} tokens but the LLM embeds only {n_emb}")
+
+    @property
+    def device(self) -> torch.device:
+        return next(self.parameters()).device
+
+    # ---- parts ------------------------------------------------------------------------------------------
+    def encode_frames(self, frames: torch.Tensor) -> torch.Tensor:
+        """uint8 frames ``(N, H, W, 3)`` -> visual tokens ``(N, T, D)`` (one vision call for all N)."""
+        dtype = next(self.vision.parameters()).dtype
+        x = preprocess(frames.to(self.device), self.meta.image_size).to(dtype)
+        out = self.vision(pixel_values=x, output_hidden_states=self.meta.select_layer != -1)
+        feats = (
+            out.last_hidden_state
+            if self.meta.select_layer == -1
+            else out.hidden_states[self.meta.select_layer]
+        )
+        return self.projector(feats.to(next(self.projector.parameters()).dtype))
+
+    def embed(self, input_ids: torch.Tensor, visual: torch.Tensor) -> torch.Tensor:
+        """Token embeddings with every :data:`IMAGE_ID` position replaced, in row-major order, by ``visual``.
+
+        ``input_ids (B, L)`` holds ``F * T`` sentinel positions per row; ``visual (B * F, T, D)``.
+        """
+        mask = input_ids == IMAGE_ID
+        emb = self.llm.get_input_embeddings()(input_ids.clamp(min=0))
+        if int(mask.sum()) != visual.shape[0] * visual.shape[1]:
+            raise SpikevlaError(
+                f"prompt has {int(mask.sum())} image positions but {visual.shape[0]} frames x "
+                f"{visual.shape[1]} tokens were given"
+            )
+        emb = emb.clone()
+        emb[mask] = visual.reshape(-1, visual.shape[-1]).to(emb.dtype)
+        return emb
+
+    def _base_llm(self):
+        return self.llm.get_base_model() if hasattr(self.llm, "get_base_model") else self.llm
+
+    def forward(self, input_ids, attention_mask, pixel_values, labels=None, kind=None, **_) -> dict:
+        """SFT step: the cross-entropy of the answer tokens only (the LM head runs only where labels are set).
+
+        ``pixel_values (B, F, S, S, 3)`` uint8, ``input_ids/labels (B, L)`` with expanded sentinels, ``kind (B,)``.
+        Returns ``loss`` and ``logits (B, 2)`` = [answer exactly right (0/1), action kind] for the eval metrics.
+        """
+        b, f = pixel_values.shape[:2]
+        visual = self.encode_frames(pixel_values.reshape(b * f, *pixel_values.shape[2:]))
+        base = self._base_llm()
+        hidden = base.model(inputs_embeds=self.embed(input_ids, visual), attention_mask=attention_mask)[0]
+        if labels is None:
+            return {"logits": base.lm_head(hidden)}
+        target = labels[:, 1:]
+        sel = target != IGNORE
+        logits = base.lm_head(hidden[:, :-1][sel]).float()
+        loss = F.cross_entropy(logits, target[sel])
+        with torch.no_grad():
+            wrong = torch.zeros(b, device=logits.device)
+            rows = sel.nonzero()[:, 0]
+            wrong.index_add_(0, rows, (logits.argmax(-1) != target[sel]).float())
+            k = kind.float() if kind is not None else torch.full((b,), -1.0, device=logits.device)
+            stats = torch.stack([(wrong == 0).float(), k.to(logits.device)], dim=1)
+        return {"loss": loss, "logits": stats}
+
+    def expand(self, ids: list[int]) -> list[int]:
+        """Each :data:`IMAGE_ID` repeated ``tokens_per_frame`` times (the LLM's actual positions)."""
+        out: list[int] = []
+        for i in ids:
+            out.extend([IMAGE_ID] * self.tokens_per_frame if i == IMAGE_ID else [i])
+        return out
+
+    @torch.no_grad()
+    def answer(self, ids: list[int], visual: torch.Tensor) -> str:
+        """Greedy decoding (NaVILA: temperature 0) of the answer for prompt ``ids`` and ``visual (F, T, D)``."""
+        import inspect
+
+        x = torch.tensor([self.expand(ids)], device=self.device)
+        emb = self.embed(x, visual)
+        # transformers >= 5.2 names the KV cache `cache` (before: `past_key_values`)
+        key = "cache" if "cache" in inspect.signature(self.llm.forward).parameters else "past_key_values"
+        out = self.llm(inputs_embeds=emb, use_cache=True, logits_to_keep=1)
+        eos, new = self.tokenizer.eos_token_id, []
+        for _ in range(self.meta.max_new_tokens):
+            nxt = int(out.logits[0, -1].argmax())
+            if nxt == eos:
+                break
+            new.append(nxt)
+            step = torch.tensor([[nxt]], device=self.device)
+            kv = out.cache if key == "cache" else out.past_key_values
+            out = self.llm(input_ids=step, use_cache=True, logits_to_keep=1, **{key: kv})
+        return self.tokenizer.decode(new, skip_special_tokens=True)
+
+    # ---- gradient checkpointing (called by HF Trainer) -----------------------------------------------------
+    def activation_checkpointing_enable(self, activation_checkpointing_kwargs=None, **kw) -> None:
+        kwargs = activation_checkpointing_kwargs or {"use_reentrant": False}
+        for m in (self.vision, self.llm):
+            if hasattr(m, "activation_checkpointing_enable"):
+                m.activation_checkpointing_enable(activation_checkpointing_kwargs=kwargs, **kw)
+            else:  # transformers < 5.2
+                m.gradient_checkpointing_enable(gradient_checkpointing_kwargs=kwargs)
+
+    gradient_checkpointing_enable = activation_checkpointing_enable
+
+    # ---- persistence --------------------------------------------------------------------------------------
+    def save_pretrained(self, out_dir: str | Path) -> Path:
+        """Write the checkpoint directory (LoRA adapters merged into the LLM first)."""
+        from safetensors.torch import save_file
+
+        out = Path(out_dir)
+        out.mkdir(parents=True, exist_ok=True)
+        llm = self.llm.merge_and_unload() if hasattr(self.llm, "merge_and_unload") else self.llm
+        self.vision.save_pretrained(out / "vision")
+        llm.save_pretrained(out / "llm")
+        self.tokenizer.save_pretrained(out / "tokenizer")
+        save_file(
+            {k: v.contiguous() for k, v in self.projector.state_dict().items()}, out / "projector.safetensors"
+        )
+        (out / "vla.json").write_text(json.dumps(asdict(self.meta), indent=1))
+        return out
+
+    @classmethod
+    def from_pretrained(
+        cls, path: str | Path, device: str | torch.device = "cpu", dtype: torch.dtype = torch.float32,
+        key: str = "agent.checkpoint",
+    ) -> NavilaVLA:  # fmt: skip
+        """Load a checkpoint directory written by :meth:`save_pretrained`; missing files are one-line errors."""
+        from safetensors.torch import load_file
+        from transformers import LlamaForCausalLM, SiglipVisionModel
+
+        from spikevla_cli.vla.tokenizer import load_tokenizer
+
+        root = Path(path).expanduser()
+        need = ["vla.json", "projector.safetensors", "vision/config.json", "llm/config.json", "tokenizer"]
+        for rel in need:
+            if not (root / rel).exists():
+                raise SpikevlaError(
+                    f"{key}={path}: missing {rel} (not a VLA checkpoint from spikevla finetune)"
+                )
+        try:
+            meta = VLAMeta(**json.loads((root / "vla.json").read_text()))
+        except (TypeError, json.JSONDecodeError) as e:
+            raise SpikevlaError(f"{key}={path}: vla.json is malformed ({e})") from None
+        kw = {"dtype": dtype}
+        vision = SiglipVisionModel.from_pretrained(root / "vision", attn_implementation="sdpa", **kw)
+        llm = LlamaForCausalLM.from_pretrained(root / "llm", attn_implementation="sdpa", **kw)
+        proj = MlpDownsampleProjector(meta.vision_hidden, meta.llm_hidden)
+        try:
+            proj.load_state_dict(load_file(root / "projector.safetensors"))
+        except RuntimeError as e:
+            raise SpikevlaError(
+                f"{key}={path}: projector.safetensors does not match vla.json ({e})"
+            ) from None
+        model = cls(vision, proj.to(dtype), llm, load_tokenizer(root / "tokenizer", key), meta)
+        return model.to(device).eval()

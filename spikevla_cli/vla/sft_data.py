@@ -1,0 +1,172 @@
+"""SFT samples from ground-truth trajectories, rendered once into an on-disk cache (NaVILA's recipe).
+
+Each train episode is rolled out in the discrete simulator by the shortest-path oracle. At every decision point
+the label is the oracle's next primitive merged with its identical successors (25/50/75 cm, 15/30/45 deg, stop;
+the look-ahead runs the oracle itself, so the label is what the oracle would do); the sample is the frame history
+up to that point. Rollouts with ``noise > 0`` execute a random one-primitive move instead of the label with that
+probability (labels stay the oracle's), so the data covers states off the oracle path (closed-loop drift).
+``policy`` replaces the random move by a model's action: a DAgger round.
+
+Cache layout (``<cache_dir>/<key>/``): ``shard_XXXX/{frames.u8, samples.npz, done}``, one shard per
+``shard_episodes`` episodes; a finished shard is never rendered again, so an interrupted build resumes.
+``frames.u8``: ``(n, S, S, 3)`` uint8; ``samples.npz``: ``frames (m, F)`` int32 (-1 = black padding; the last
+column is the current frame), ``kind (m,)``, ``repeat (m,)``, ``instruction (m,)`` (index into the episode list).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+import numpy as np
+
+from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.vla.actions import KINDS, MAX_REPEAT, STOP, NavAction, merge_primitives
+from spikevla_cli.vla.model import resize_uint8
+from spikevla_cli.vla.prompt import history_indices
+
+log = logging.getLogger(__name__)
+CACHE_VERSION = "sft-v1"
+
+
+def oracle_action(sim, max_repeat: int = MAX_REPEAT) -> NavAction:
+    """The oracle's next merged action at the simulator's pose (the pose is restored afterwards)."""
+    uv, heading, collided = sim.uv.copy(), sim.heading, sim.collided
+    render, sensor = sim.cfg.render, sim.cfg.shortest_path_sensor
+    a0 = int(sim.follower.action(sim.uv, sim.heading, sim.goal_uv))
+    n = 1
+    if a0 != STOP:
+        sim.cfg.render, sim.cfg.shortest_path_sensor = False, True
+        try:
+            while n < max_repeat and int(sim.step(a0)["shortest_path_sensor"]) == a0:
+                n += 1
+        finally:
+            sim.cfg.render, sim.cfg.shortest_path_sensor = render, sensor
+            sim.uv, sim.heading, sim.collided = uv, heading, collided
+    return NavAction(KINDS[a0], 0 if a0 == STOP else n)
+
+
+def replay(sim, episode, image_size: int, frames: int) -> tuple[list, list[tuple[list[int], NavAction]]]:
+    """NaVILA's recipe on a ground-truth episode: its actions merged, its frames rendered (no oracle calls)."""
+    obs = sim.reset(episode)
+    seen = [resize_uint8(obs["rgb"], image_size).numpy()]
+    samples: list[tuple[list[int], NavAction]] = []
+    for act in merge_primitives(episode.gt_actions):
+        cur = len(seen) - 1
+        samples.append((history_indices(cur, frames) + [cur], act))
+        if act.kind == "stop":
+            break
+        for prim in act.primitives:
+            seen.append(resize_uint8(sim.step(prim)["rgb"], image_size).numpy())
+    return seen, samples
+
+
+def rollout(
+    sim, episode, image_size: int, frames: int, noise: float, rng: np.random.Generator, max_steps: int = 500,
+    policy: Callable | None = None,
+) -> tuple[list, list[tuple[list[int], NavAction]]]:  # fmt: skip
+    """One labelled rollout: (frames ``(S, S, 3)`` uint8, [(frame indices, oracle label)]).
+
+    With ``noise == 0`` and no policy this is :func:`replay` of the episode's ground-truth actions.
+    """
+    if noise == 0 and policy is None and episode.gt_actions:
+        return replay(sim, episode, image_size, frames)
+    obs = sim.reset(episode)
+    seen = [resize_uint8(obs["rgb"], image_size).numpy()]
+    samples: list[tuple[list[int], NavAction]] = []
+    steps = 0
+    while steps < max_steps:
+        cur = len(seen) - 1
+        label = oracle_action(sim)
+        samples.append((history_indices(cur, frames) + [cur], label))
+        act = label
+        if policy is not None and rng.random() < noise:
+            act = policy(seen)  # DAgger: the model acts, the oracle labels
+        elif policy is None and rng.random() < noise:
+            act = NavAction(KINDS[int(rng.integers(1, 4))], 1)
+        if act.kind == "stop":
+            break
+        for prim in act.primitives:
+            obs = sim.step(prim)
+            seen.append(resize_uint8(obs["rgb"], image_size).numpy())
+            steps += 1
+    return seen, samples
+
+
+def cache_key(spec: dict) -> str:
+    return hashlib.sha256(json.dumps({"v": CACHE_VERSION, **spec}, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def build_cache(
+    episodes: Sequence, sim_factory: Callable, root: Path, spec: dict, shard_episodes: int = 250,
+    progress: bool = True, policy: Callable | None = None,
+) -> list[Path]:  # fmt: skip
+    """Render the samples of ``episodes`` for every noise level in ``spec['noise']``; returns the shard dirs.
+
+    ``spec``: ``image_size``, ``frames``, ``noise`` (list of levels; one rollout per level and episode),
+    ``seed``, ``max_steps`` and anything else that identifies the data (it is hashed into the directory name).
+    """
+    from tqdm import tqdm
+
+    root = Path(root).expanduser() / cache_key(spec)
+    root.mkdir(parents=True, exist_ok=True)
+    (root / "spec.json").write_text(json.dumps(spec, indent=1, default=str))
+    jobs = [(i, lvl) for lvl in spec["noise"] for i in range(len(episodes))]
+    shards = [jobs[k : k + shard_episodes] for k in range(0, len(jobs), shard_episodes)]
+    dirs = []
+    sim = None
+    bar = tqdm(total=len(jobs), disable=not progress, desc="SFT rollouts")
+    for s, shard in enumerate(shards):
+        d = root / f"shard_{s:04d}"
+        dirs.append(d)
+        if (d / "done").is_file():
+            bar.update(len(shard))
+            continue
+        sim = sim or sim_factory()
+        d.mkdir(exist_ok=True)
+        rng = np.random.default_rng([int(spec["seed"]), s])
+        rows, kinds, reps, instr, n_frames = [], [], [], [], 0
+        with open(d / "frames.u8", "wb") as f:
+            for i, lvl in shard:
+                seen, samples = rollout(
+                    sim, episodes[i], int(spec["image_size"]), int(spec["frames"]), float(lvl), rng,
+                    int(spec["max_steps"]), policy,
+                )  # fmt: skip
+                f.write(np.stack(seen).tobytes())
+                for idx, lab in samples:
+                    rows.append([j + n_frames if j >= 0 else -1 for j in idx])
+                    kinds.append(lab.action_id)
+                    reps.append(lab.repeat)
+                    instr.append(i)
+                n_frames += len(seen)
+                bar.update(1)
+        np.savez(d / "samples.npz", frames=np.asarray(rows, np.int32), kind=np.asarray(kinds, np.int8),
+                 repeat=np.asarray(reps, np.int8), instruction=np.asarray(instr, np.int32))  # fmt: skip
+        (d / "done").write_text(json.dumps({"frames": n_frames, "samples": len(rows)}))
+    bar.close()
+    if sim is not None and hasattr(sim, "close"):
+        sim.close()
+    return dirs
+
+
+def load_shards(dirs: Sequence[Path], image_size: int) -> tuple[list[np.ndarray], dict[str, np.ndarray]]:
+    """Frames (one memmap per shard) and the samples of all shards (``shard`` column added)."""
+    frames, parts = [], []
+    for s, d in enumerate(dirs):
+        try:
+            smp = dict(np.load(d / "samples.npz"))
+            raw = np.memmap(d / "frames.u8", dtype=np.uint8, mode="r")
+        except (OSError, ValueError) as e:
+            raise SpikevlaError(f"SFT cache {d}: unreadable ({e}); delete it to rebuild") from None
+        if raw.size % (image_size * image_size * 3):
+            raise SpikevlaError(f"SFT cache {d}: frames.u8 size does not match image_size={image_size}")
+        frames.append(raw.reshape(-1, image_size, image_size, 3))
+        smp["shard"] = np.full(len(smp["kind"]), s, np.int32)
+        parts.append(smp)
+    if not parts or sum(len(p["kind"]) for p in parts) == 0:
+        raise SpikevlaError("SFT data: no samples (empty training set)")
+    samples = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
+    return frames, samples

@@ -1,0 +1,48 @@
+"""Tokenizers: the checkpoint's own at full scale; at the embedded default a BPE trained here.
+
+The embedded tokenizer is a ``tokenizers`` BPE trained on the training instructions, the prompt and every
+action sentence, wrapped as a ``PreTrainedTokenizerFast`` and saved with the checkpoint (``tokenizer/``).
+Its pre-tokenizer does not split at spaces (``Metaspace(split=False)``), so merges may span words up to
+``max_token_length`` characters: the fixed prompt and the templated instructions compress to a few tokens
+each, which keeps sequences short on a CPU. Nothing is downloaded.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from pathlib import Path
+
+from spikevla_cli.errors import SpikevlaError
+
+SPECIALS = {"bos_token": "<s>", "eos_token": "</s>", "pad_token": "<pad>", "unk_token": "<unk>"}
+
+
+def train_tokenizer(texts: Iterable[str], vocab_size: int = 2048, max_token_length: int = 16):
+    """A BPE ``PreTrainedTokenizerFast`` trained on ``texts`` (deterministic for the same texts)."""
+    from tokenizers import Tokenizer, decoders, models, pre_tokenizers, trainers
+    from transformers import PreTrainedTokenizerFast
+
+    tok = Tokenizer(models.BPE(unk_token=SPECIALS["unk_token"]))
+    tok.pre_tokenizer = pre_tokenizers.Metaspace(prepend_scheme="always", split=False)
+    tok.decoder = decoders.Metaspace(prepend_scheme="always", split=False)
+    trainer = trainers.BpeTrainer(
+        vocab_size=int(vocab_size),
+        special_tokens=list(SPECIALS.values()),
+        max_token_length=int(max_token_length),
+        show_progress=False,
+    )
+    tok.train_from_iterator(list(texts), trainer=trainer)
+    return PreTrainedTokenizerFast(tokenizer_object=tok, **SPECIALS)
+
+
+def load_tokenizer(path: str | Path, key: str = "agent.checkpoint"):
+    """A saved tokenizer directory or HF id (``AutoTokenizer``); a missing one is a one-line error."""
+    from transformers import AutoTokenizer
+
+    try:
+        tok = AutoTokenizer.from_pretrained(str(path))
+    except (OSError, ValueError) as e:
+        raise SpikevlaError(f"{key}={path}: cannot load a tokenizer ({str(e).splitlines()[0]})") from None
+    if tok.pad_token_id is None:  # Llama-3 has no pad token: pad with EOS (masked out anyway)
+        tok.pad_token = tok.eos_token
+    return tok

@@ -1,0 +1,164 @@
+"""SFT with HF ``Trainer``: answer-only loss, checkpoint/resume, gradient checkpointing, bf16, DDP (torchrun).
+
+Metrics reach MLflow through the project's tracker (contract names): ``train/loss``, ``train/lr``,
+``train/tokens_per_s``, ``eval/loss``, ``eval/action_accuracy`` and ``eval/action_accuracy/<kind>``
+(teacher-forced: a sample counts when every answer token is the argmax). Only rank 0 logs and saves.
+Checkpoints go to ``<out>/checkpoints/checkpoint-<step>`` every ``save_steps`` steps, every ``save_every_s``
+seconds and when SIGINT/SIGTERM arrives (the step finishes, the checkpoint is written, then the run ends
+KILLED); ``train.resume`` continues from one with the same step counter, optimizer and scheduler.
+"""
+
+from __future__ import annotations
+
+import signal
+import time
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+from transformers import Trainer, TrainerCallback, TrainingArguments
+
+from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.vla.actions import KINDS
+
+_NAMES = {"loss": "train/loss", "learning_rate": "train/lr", "eval_loss": "eval/loss",
+          "grad_norm": "train/grad_norm", "epoch": "train/epoch"}  # fmt: skip
+
+
+class VLATrainer(Trainer):
+    """Counts the tokens it trains on (``train/tokens_per_s`` = non-padding LLM positions per second)."""
+
+    _tokens = 0
+    _t_last = None
+
+    def compute_loss(self, model, inputs, return_outputs=False, **kw):
+        self._tokens += int(inputs["attention_mask"].sum())
+        return super().compute_loss(model, inputs, return_outputs=return_outputs, **kw)
+
+    def log(self, logs: dict, *args, **kwargs) -> None:
+        now = time.perf_counter()
+        if "loss" in logs and self._t_last is not None:
+            logs["tokens_per_s"] = self._tokens * self.args.world_size / max(now - self._t_last, 1e-9)
+        if "loss" in logs or self._t_last is None:
+            self._tokens, self._t_last = 0, now
+        super().log(logs, *args, **kwargs)
+
+
+class TrackerCallback(TrainerCallback):
+    """Trainer logs -> the stage's MLflow run under the contract names (rank 0 only)."""
+
+    def __init__(self, tracker):
+        self.tracker = tracker
+
+    def on_log(self, args, state, control, logs=None, **kw):
+        if not state.is_world_process_zero or not logs:
+            return
+        out = {}
+        for k, v in logs.items():
+            if not isinstance(v, (int, float)):
+                continue
+            if k in _NAMES:
+                out[_NAMES[k]] = v
+            elif k == "tokens_per_s":
+                out["train/tokens_per_s"] = v
+            elif k.startswith("eval_action_accuracy"):
+                out["eval/action_accuracy" + k.removeprefix("eval_action_accuracy").replace("_", "/")] = v
+        if out:
+            self.tracker.log_metrics(out, step=state.global_step)
+
+
+class SaveAndStopCallback(TrainerCallback):
+    """Checkpoint every ``every_s`` s; stop with a checkpoint after ``max_wall_s`` s or on SIGINT/SIGTERM."""
+
+    def __init__(self, every_s: float | None, max_wall_s: float | None = None):
+        self.every_s, self.last, self.stop_signal = every_s, time.monotonic(), None
+        self.deadline = time.monotonic() + float(max_wall_s) if max_wall_s else None
+        self.out_of_time = False
+        self._old = {}
+
+    def install(self) -> None:
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            self._old[sig] = signal.signal(sig, self._handle)
+
+    def uninstall(self) -> None:
+        for sig, h in self._old.items():
+            signal.signal(sig, h)
+
+    def _handle(self, signum, frame) -> None:
+        if self.stop_signal is not None:  # a second signal: stop now
+            raise KeyboardInterrupt
+        self.stop_signal = signum
+
+    def on_step_end(self, args, state, control, **kw):
+        if self.stop_signal is not None:
+            control.should_save = control.should_training_stop = True
+        elif self.deadline is not None and time.monotonic() > self.deadline:
+            control.should_save = control.should_training_stop = self.out_of_time = True
+        elif self.every_s and time.monotonic() - self.last > self.every_s:
+            control.should_save = True
+        return control
+
+    def on_save(self, args, state, control, **kw):
+        self.last = time.monotonic()
+
+
+def action_metrics(pred) -> dict[str, float]:
+    """``eval/action_accuracy`` overall and per action kind from the model's ``(correct, kind)`` rows."""
+    stats = np.asarray(pred.predictions).reshape(-1, 2)
+    correct, kind = stats[:, 0], stats[:, 1].round().astype(int)
+    out = {"action_accuracy": float(correct.mean())}
+    for i, name in enumerate(KINDS):
+        if (kind == i).any():
+            out[f"action_accuracy_{name}"] = float(correct[kind == i].mean())
+    return out
+
+
+def resolve_resume(resume) -> str | None:
+    """``train.resume`` = a checkpoint dir or a run dir (its latest ``checkpoints/checkpoint-*``)."""
+    if resume in (None, "", False):
+        return None
+    p = Path(str(resume)).expanduser()
+    if (p / "trainer_state.json").is_file():
+        return str(p)
+    for base in (p / "checkpoints", p):
+        cks = sorted(
+            base.glob("checkpoint-*"),
+            key=lambda c: int(c.name.split("-")[-1]) if c.name.split("-")[-1].isdigit() else -1,
+        )
+        cks = [c for c in cks if (c / "trainer_state.json").is_file()]
+        if cks:
+            return str(cks[-1])
+    raise SpikevlaError(f"train.resume={resume}: no checkpoint (checkpoint-*/trainer_state.json) found there")
+
+
+def training_args(t: Mapping, out_dir: Path, device: str, precision: str, progress: bool, seed: int):
+    """``TrainingArguments`` from the ``train`` group (cosine schedule, 3 % warm-up, wd 0 as NaVILA's SFT)."""
+    epochs = float(t["epochs"])
+    kw = dict(
+        output_dir=str(out_dir / "checkpoints"),
+        max_steps=int(t["max_steps"]) if t.get("max_steps") else -1,
+        num_train_epochs=epochs,
+        learning_rate=float(t["lr"]),
+        per_device_train_batch_size=int(t["batch_size"]),
+        per_device_eval_batch_size=int(t.get("eval_batch_size") or t["batch_size"]),
+        gradient_accumulation_steps=int(t.get("grad_accum", 1)),
+        lr_scheduler_type=str(t.get("scheduler", "cosine")),
+        warmup_steps=float(t.get("warmup_ratio", 0.03)),
+        weight_decay=float(t.get("weight_decay", 0.0)),
+        max_grad_norm=float(t.get("max_grad_norm", 1.0)),
+        logging_steps=int(t.get("log_steps", 10)),
+        save_steps=int(t.get("save_steps", 500)),
+        save_total_limit=int(t.get("save_total_limit", 2)),
+        eval_strategy="steps" if t.get("eval_steps") else "no",
+        eval_steps=int(t["eval_steps"]) if t.get("eval_steps") else None,
+        bf16=precision == "bf16",
+        activation_checkpointing=bool(t.get("gradient_checkpointing", False)),
+        use_cpu=device == "cpu",
+        seed=int(seed),
+        dataloader_num_workers=int(t.get("num_workers", 0)),
+        remove_unused_columns=False,
+        report_to=[],
+        disable_tqdm=not progress,
+        ddp_find_unused_parameters=False,
+    )
+    return TrainingArguments(**kw)

@@ -1,0 +1,85 @@
+"""``data=vlnce``: SFT on frames rendered from R2R-CE/RxR-CE, in NaVILA's annotation schema (lazy loading).
+
+``<data.root>/<data.train_file>`` is a JSON list of records ``{"video_id": str, "q": instruction,
+"a": "The next action is ...", "frames": [image paths relative to data.root, oldest first, last = current]}``
+(NaVILA's ``LazyVLNCEDataset`` fields). Images are read when a sample is drawn and resized to
+``model.image_size``; history frames are sampled exactly as at the embedded default.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.vla.actions import parse_action
+from spikevla_cli.vla.model import resize_uint8
+from spikevla_cli.vla.prompt import IGNORE, answer_ids, build_ids, history_indices
+
+
+def load_annotations(root, name: str, limit=None) -> list[dict]:
+    """Validated records of ``<root>/<name>`` (one-line errors name the file and the record)."""
+    if not root:
+        raise SpikevlaError("data.root=null: data=vlnce needs the folder of annotations + rendered frames")
+    path = Path(str(root)).expanduser() / str(name)
+    if not path.is_file():
+        raise SpikevlaError(f"data.root={root}: {name} not found")
+    try:
+        recs = json.loads(path.read_text())
+    except json.JSONDecodeError as e:
+        raise SpikevlaError(f"{path}: malformed JSON ({e})") from None
+    if not isinstance(recs, list) or not recs:
+        raise SpikevlaError(f"{path}: expected a non-empty list of records")
+    for i, r in enumerate(recs):
+        if not isinstance(r, dict) or not {"q", "a", "frames"} <= set(r) or not r["frames"]:
+            raise SpikevlaError(f"{path}: record {i} lacks q/a/frames")
+        if not parse_action(str(r["a"])).valid:
+            raise SpikevlaError(f"{path}: record {i} answer {r['a']!r} is not an action sentence")
+    return recs if limit is None else recs[: int(limit)]
+
+
+class VLNCEDataset(torch.utils.data.Dataset):
+    def __init__(self, records: list[dict], root, vla, stop_duplicates: int = 1):
+        self.root, self.vla = Path(str(root)).expanduser(), vla
+        idx = list(range(len(records)))
+        stops = [i for i in idx if parse_action(str(records[i]["a"])).kind == "stop"]
+        self.index = idx + stops * max(0, int(stop_duplicates) - 1)
+        self.records = records
+
+    def __len__(self) -> int:
+        return len(self.index)
+
+    def kind_counts(self) -> dict[str, int]:
+        out: dict[str, int] = {}
+        for i in self.index:
+            k = parse_action(str(self.records[i]["a"])).kind
+            out[k] = out.get(k, 0) + 1
+        return out
+
+    def _image(self, rel: str) -> np.ndarray:
+        from PIL import Image
+
+        p = self.root / rel
+        try:
+            img = np.asarray(Image.open(p).convert("RGB"))
+        except OSError as e:
+            raise SpikevlaError(f"data.root={self.root}: cannot read frame {rel} ({e})") from None
+        return resize_uint8(img, self.vla.meta.image_size).numpy()
+
+    def __getitem__(self, i: int) -> dict:
+        r = self.records[self.index[i]]
+        meta, size = self.vla.meta, self.vla.meta.image_size
+        cur = len(r["frames"]) - 1
+        idx = history_indices(cur, meta.frames) + [cur]
+        pix = np.zeros((len(idx), size, size, 3), np.uint8)
+        for k, j in enumerate(idx):
+            if j >= 0:
+                pix[k] = self._image(r["frames"][j])
+        prompt = self.vla.expand(build_ids(self.vla.tokenizer, meta.prompt, str(r["q"]), meta.frames))
+        act = parse_action(str(r["a"]))
+        ans = answer_ids(self.vla.tokenizer, act.text())
+        return {"input_ids": prompt + ans, "labels": [IGNORE] * len(prompt) + ans,
+                "pixel_values": torch.from_numpy(pix), "kind": act.action_id}  # fmt: skip
