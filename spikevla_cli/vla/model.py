@@ -65,10 +65,10 @@ class MlpDownsampleProjector(nn.Module):
 
 
 def tokens_per_frame(image_size: int, patch_size: int) -> int:
-    """Projector tokens per frame; raises for an image size the patch grid cannot take."""
-    if image_size % patch_size:
-        raise SpikevlaError(f"model.image_size={image_size}: not a multiple of the patch size {patch_size}")
+    """Projector tokens per frame (the patch conv floors: 384 px / 14 -> 27); raises below one patch."""
     g = image_size // patch_size
+    if g < 1:
+        raise SpikevlaError(f"model.image_size={image_size}: smaller than one {patch_size} px patch")
     return ((g + 1) // 2) ** 2
 
 

@@ -1,0 +1,65 @@
+"""SFT data: ground-truth replay = merged oracle labels, noisy rollouts keep oracle labels, the cache resumes."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from spikevla_cli.vla.actions import merge_primitives
+from spikevla_cli.vla.sft_data import build_cache, load_shards, oracle_action, replay, rollout
+from spikevla_cli.vln.dataset import load_r2r
+from spikevla_cli.vln.sim import DiscreteSim, SimConfig
+
+DATA = Path(__file__).resolve().parents[2] / "data" / "vln" / "embedded"
+
+
+@pytest.fixture(scope="module")
+def episodes():
+    return load_r2r(DATA, "train")[0][:2]
+
+
+def _sim() -> DiscreteSim:
+    return DiscreteSim(DATA / "scenes", SimConfig(width=48, height=48, shortest_path_sensor=False))
+
+
+def test_replay_labels_are_the_merged_ground_truth(episodes) -> None:
+    ep = episodes[0]
+    frames, samples = replay(_sim(), ep, 32, 8)
+    merged = merge_primitives(ep.gt_actions)
+    assert [s[1] for s in samples] == merged
+    assert len(frames) == len(ep.gt_actions)  # one frame per executed primitive + the start frame
+    assert frames[0].shape == (32, 32, 3) and frames[0].dtype == np.uint8
+    for idx, _ in samples:  # the current frame is last, history strictly before it
+        assert len(idx) == 8 and all(i < idx[-1] for i in idx[:-1])
+
+
+def test_oracle_look_ahead_matches_ground_truth_and_restores_the_pose(episodes) -> None:
+    sim, ep = _sim(), episodes[1]
+    sim.reset(ep)
+    uv, heading = sim.uv.copy(), sim.heading
+    assert oracle_action(sim) == merge_primitives(ep.gt_actions)[0]
+    assert np.array_equal(sim.uv, uv) and sim.heading == heading and sim.cfg.shortest_path_sensor is False
+
+
+def test_noisy_rollout_labels_are_oracle_actions_from_the_visited_state(episodes) -> None:
+    sim, rng = _sim(), np.random.default_rng(0)
+    frames, samples = rollout(sim, episodes[0], 32, 8, noise=0.5, rng=rng, max_steps=60)
+    assert len(samples) > 1 and samples[-1][1].kind in ("stop", "forward", "left", "right")
+    clean = [s[1] for s in replay(_sim(), episodes[0], 32, 8)[1]]
+    assert [s[1] for s in samples] != clean  # the random moves changed the states visited
+
+
+def test_cache_is_built_once_and_resumes_by_shard(episodes, tmp_path: Path) -> None:
+    spec = {"image_size": 32, "frames": 8, "noise": [0.0], "seed": 0, "max_steps": 100, "tag": "test"}
+    dirs = build_cache(episodes, _sim, tmp_path, spec, shard_episodes=1, progress=False)
+    assert len(dirs) == 2 and all((d / "done").is_file() for d in dirs)
+    frames, samples = load_shards(dirs, 32)
+    n = sum(len(merge_primitives(e.gt_actions)) for e in episodes)
+    assert len(samples["kind"]) == n and set(samples["shard"]) == {0, 1}
+    assert samples["frames"].max() < max(len(f) for f in frames)
+    stamp = (dirs[1] / "frames.u8").stat().st_mtime_ns
+    (dirs[0] / "done").unlink()  # an interrupted build: shard 0 is redone, shard 1 is kept
+    build_cache(episodes, _sim, tmp_path, spec, shard_episodes=1, progress=False)
+    assert (dirs[1] / "frames.u8").stat().st_mtime_ns == stamp and (dirs[0] / "done").is_file()
