@@ -30,7 +30,7 @@ def execute(stage: Stage, cfg: DictConfig) -> dict[str, float]:
     try:
         seed_everything(cfg.seed)
         resolve_device(cfg.device)  # fail on a bad device before any compute or run is created
-        with tracking.start_run(cfg, stage.name) as tracker:
+        with tracking.start_job_run(cfg, stage.name) as tracker:  # rank 0 only under torchrun
             metrics = task(cfg, tracker) or {}
     except SpikevlaError as err:
         print(f"spikevla {stage.name}: error: {err}", file=sys.stderr)

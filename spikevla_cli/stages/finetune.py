@@ -9,6 +9,7 @@ and log ``eval/loss`` and ``eval/action_accuracy`` of the final weights.
 from __future__ import annotations
 
 import logging
+from pathlib import Path
 
 import torch
 from omegaconf import DictConfig, OmegaConf
@@ -67,6 +68,11 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     device = resolve_device(cfg.device)
     resume = resolve_resume(cfg.train.resume)
     state = PartialState(cpu=device.type == "cpu")
+    out_dir = tracker.output_dir
+    if state.num_processes > 1:  # every rank writes where rank 0's Hydra run dir is (timestamps may differ)
+        from accelerate.utils import broadcast_object_list
+
+        out_dir = Path(broadcast_object_list([str(out_dir)])[0])
     train_set, eval_set = corpus.load_data(cfg.data)
     if resume:  # the tokenizer a resumed run trained with (retraining it gives the same, but be exact)
         from spikevla_cli.vla.tokenizer import load_tokenizer
@@ -87,7 +93,7 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     log.info("SFT: %d samples (%s), %.2f M parameters, %d tokens per frame", len(train_ds),
              train_ds.kind_counts(), n_params / 1e6, vla.tokens_per_frame)  # fmt: skip
 
-    args = training_args(cfg.train, tracker.output_dir, device.type, str(cfg.precision),
+    args = training_args(cfg.train, out_dir, device.type, str(cfg.precision),
                          bool(cfg.progress), int(cfg.seed))  # fmt: skip
     saver = SaveAndStopCallback(cfg.train.get("save_every_s"), cfg.train.get("max_wall_s"))
     from spikevla_cli.vla.sft_dataset import Collator
@@ -109,7 +115,7 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
                         for k, v in ev.items() if isinstance(v, (int, float)) and "runtime" not in k
                         and "per_second" not in k})  # fmt: skip
     if state.is_main_process:
-        out = vla.save_pretrained(tracker.output_dir / "vla")
+        out = vla.save_pretrained(out_dir / "vla")
         tracker.log_metrics(metrics, step=trainer.state.global_step)
         if cfg.get("log_checkpoint_artifact", True):
             tracker.log_artifact(out, "vla")

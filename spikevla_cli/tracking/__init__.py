@@ -3,7 +3,7 @@
 Public API: ``start_run(cfg, stage)`` (context manager yielding a ``TrackedRun``) and ``TrackedRun``.
 """
 
-from spikevla_cli.tracking.run import TrackedRun, start_run
+from spikevla_cli.tracking.run import TrackedRun, start_job_run, start_run
 from spikevla_cli.tracking.sweep import in_multirun
 
-__all__ = ["TrackedRun", "in_multirun", "start_run"]
+__all__ = ["TrackedRun", "in_multirun", "start_job_run", "start_run"]

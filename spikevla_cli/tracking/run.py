@@ -185,3 +185,46 @@ def _overrides() -> list[str] | None:
     from hydra.core.hydra_config import HydraConfig
 
     return list(HydraConfig.get().overrides.task) if HydraConfig.initialized() else None
+
+
+class LocalRun(TrackedRun):
+    """A non-zero rank of a multi-process job (torchrun): same output dir, logs nothing (rank 0 owns the run)."""
+
+    def __init__(self, output_dir: Path) -> None:
+        self.client, self.run_id, self.output_dir = None, None, output_dir
+
+    def log_metrics(self, metrics: Mapping[str, float], step: int | None = None) -> None:
+        pass
+
+    def log_params(self, params: Mapping[str, Any]) -> None:
+        pass
+
+    def set_tags(self, tags: Mapping[str, Any]) -> None:
+        pass
+
+    def log_artifact(self, path: str | Path, artifact_path: str | None = None) -> None:
+        pass
+
+    def log_text(self, text: str, filename: str) -> None:
+        pass
+
+    def log_dict(self, data: Mapping[str, Any], filename: str) -> None:
+        pass
+
+    def log_figure(self, figure: Any, filename: str) -> None:
+        pass
+
+
+def process_rank() -> int:
+    """Global rank of this process under torchrun/accelerate (``RANK``); 0 for a single process."""
+    return int(os.environ.get("RANK", "0") or 0)
+
+
+@contextlib.contextmanager
+def start_job_run(cfg: DictConfig, stage: str) -> Iterator[TrackedRun]:
+    """``start_run`` on rank 0; other ranks of a distributed job get a :class:`LocalRun` (one MLflow run per job)."""
+    if process_rank() == 0:
+        with start_run(cfg, stage) as tracked:
+            yield tracked
+    else:
+        yield LocalRun(_output_dir())
