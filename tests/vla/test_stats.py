@@ -1,0 +1,32 @@
+"""McNemar's exact test on paired successes."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.vla.stats import paired_sr_test, read_success
+
+
+def test_mcnemar_exact_values() -> None:
+    a = {str(i): 1.0 for i in range(6)} | {str(i): 0.0 for i in range(6, 10)}
+    b = {str(i): 0.0 for i in range(10)} | {"0": 1.0}
+    r = paired_sr_test(a, b)  # discordant: 5 only in a, 0 only in b
+    assert (r["sr_a"], r["sr_b"], r["only_a"], r["only_b"]) == (0.6, 0.1, 5.0, 0.0)
+    assert r["p_value"] == pytest.approx(2 * 0.5**5)
+    assert paired_sr_test(a, a)["p_value"] == 1.0
+
+
+def test_only_common_episodes_count_and_bad_files(tmp_path) -> None:
+    r = paired_sr_test({"1": 1.0, "2": 1.0}, {"2": 0.0, "3": 1.0})
+    assert r["episodes"] == 1.0 and r["sr_a"] == 1.0 and r["sr_b"] == 0.0
+    p = tmp_path / "episodes.jsonl"
+    p.write_text(json.dumps({"episode_id": 7, "success": 1.0}) + "\n")
+    assert read_success(p) == {"7": 1.0}
+    p.write_text("{not json\n")
+    with pytest.raises(SpikevlaError, match="not an episodes.jsonl"):
+        read_success(p)
+    with pytest.raises(SpikevlaError, match="share no episode"):
+        paired_sr_test({"1": 1.0}, {"2": 1.0})
