@@ -1,6 +1,6 @@
 # The fine-tuned VLA (`spikevla eval embedded agent=vla agent.checkpoint=data/checkpoints/vla_embedded`).
 name: vla
-_target_: spikevla_cli.agents.vla.VLAAgent
+_target_: spikevla_cli.vla.agent.VLAAgent
 checkpoint: data/checkpoints/vla_embedded   # a VLA directory written by `spikevla finetune` (<run dir>/vla)
 device: ${device}
 spiking: false                 # true: the Spike-L spiking LLM (not available yet: a one-line error)

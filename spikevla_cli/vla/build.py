@@ -24,17 +24,26 @@ def _plain(c) -> dict:
     return OmegaConf.to_container(c, resolve=True) if isinstance(c, DictConfig) else dict(c or {})
 
 
+def _dtype_kw(dtype: torch.dtype) -> dict:
+    import transformers
+
+    # transformers 5 renamed from_pretrained's torch_dtype -> dtype
+    return {"dtype" if int(transformers.__version__.split(".")[0]) >= 5 else "torch_dtype": dtype}
+
+
 def _vision(m: Mapping, seed: int, dtype: torch.dtype):
     from transformers import SiglipVisionConfig, SiglipVisionModel
 
-    from spikevla_cli.models.vision import load_pretrained
-
     v = m["vision"]
     if v.get("name_or_path"):
-        model = load_pretrained(str(v["name_or_path"]), "fp32")
-        if type(model).__name__ != "SiglipVisionModel":
-            raise SpikevlaError(f"model.vision.name_or_path={v['name_or_path']}: not a SigLIP vision tower")
-        return model.to(dtype)
+        src = str(v["name_or_path"])
+        try:  # a SigLIP vision tower or a full SigLIP checkpoint (its vision half is loaded)
+            model = SiglipVisionModel.from_pretrained(src, attn_implementation="sdpa", **_dtype_kw(dtype))
+        except (OSError, ValueError) as e:
+            raise SpikevlaError(
+                f"model.vision.name_or_path={src}: cannot load ({str(e).splitlines()[0]})"
+            ) from None
+        return model
     conf = SiglipVisionConfig(**{**_plain(v.get("config")), "image_size": int(m["image_size"])})
     conf._attn_implementation = "sdpa"
     with torch.random.fork_rng(devices=[]):
@@ -49,7 +58,7 @@ def _llm(m: Mapping, tokenizer, seed: int, dtype: torch.dtype):
     if lm.get("name_or_path"):
         src = str(lm["name_or_path"])
         try:
-            return LlamaForCausalLM.from_pretrained(src, dtype=dtype, attn_implementation="sdpa")
+            return LlamaForCausalLM.from_pretrained(src, attn_implementation="sdpa", **_dtype_kw(dtype))
         except (OSError, ValueError) as e:
             raise SpikevlaError(
                 f"model.llm.name_or_path={src}: cannot load ({str(e).splitlines()[0]})"

@@ -251,7 +251,9 @@ class NavilaVLA(nn.Module):
             meta = VLAMeta(**json.loads((root / "vla.json").read_text()))
         except (TypeError, json.JSONDecodeError) as e:
             raise SpikevlaError(f"{key}={path}: vla.json is malformed ({e})") from None
-        kw = {"dtype": dtype}
+        from spikevla_cli.vla.build import _dtype_kw
+
+        kw = _dtype_kw(dtype)
         vision = SiglipVisionModel.from_pretrained(root / "vision", attn_implementation="sdpa", **kw)
         llm = LlamaForCausalLM.from_pretrained(root / "llm", attn_implementation="sdpa", **kw)
         proj = MlpDownsampleProjector(meta.vision_hidden, meta.llm_hidden)

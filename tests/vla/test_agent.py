@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from spikevla_cli.agents.vla import VLAAgent
 from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.vla.agent import VLAAgent
 from spikevla_cli.vln.dataset import VLNEpisode
 
 
