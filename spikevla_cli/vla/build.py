@@ -16,19 +16,12 @@ from omegaconf import DictConfig, OmegaConf
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.runtime import dtype_of
-from spikevla_cli.vla.model import MlpDownsampleProjector, NavilaVLA, VLAMeta, tokens_per_frame
+from spikevla_cli.vla.model import MlpDownsampleProjector, NavilaVLA, VLAMeta, _dtype_kw, tokens_per_frame
 from spikevla_cli.vla.prompt import NAVILA_PROMPT
 
 
 def _plain(c) -> dict:
     return OmegaConf.to_container(c, resolve=True) if isinstance(c, DictConfig) else dict(c or {})
-
-
-def _dtype_kw(dtype: torch.dtype) -> dict:
-    import transformers
-
-    # transformers 5 renamed from_pretrained's torch_dtype -> dtype
-    return {"dtype" if int(transformers.__version__.split(".")[0]) >= 5 else "torch_dtype": dtype}
 
 
 def _vision(m: Mapping, seed: int, dtype: torch.dtype):

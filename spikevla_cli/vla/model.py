@@ -64,6 +64,13 @@ class MlpDownsampleProjector(nn.Module):
         return self.fc2(F.gelu(self.fc1(self.norm(x))))
 
 
+def _dtype_kw(dtype: torch.dtype) -> dict:
+    import transformers
+
+    # transformers 5 renamed from_pretrained's torch_dtype -> dtype
+    return {"dtype" if int(transformers.__version__.split(".")[0]) >= 5 else "torch_dtype": dtype}
+
+
 def tokens_per_frame(image_size: int, patch_size: int) -> int:
     """Projector tokens per frame (the patch conv floors: 384 px / 14 -> 27); raises below one patch."""
     g = image_size // patch_size
@@ -251,8 +258,6 @@ class NavilaVLA(nn.Module):
             meta = VLAMeta(**json.loads((root / "vla.json").read_text()))
         except (TypeError, json.JSONDecodeError) as e:
             raise SpikevlaError(f"{key}={path}: vla.json is malformed ({e})") from None
-        from spikevla_cli.vla.build import _dtype_kw
-
         kw = _dtype_kw(dtype)
         vision = SiglipVisionModel.from_pretrained(root / "vision", attn_implementation="sdpa", **kw)
         llm = LlamaForCausalLM.from_pretrained(root / "llm", attn_implementation="sdpa", **kw)
