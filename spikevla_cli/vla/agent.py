@@ -6,13 +6,12 @@ frame tokens come from a per-episode cache, so each frame goes through the visio
 (``vision_calls_per_step <= 1``). The answer is parsed into a :class:`~spikevla_cli.vla.actions.NavAction`
 whose primitives are queued and drained without re-querying (NaVILA's evaluator). Unparseable answers take
 the parser's deterministic fallback and are counted in ``invalid_actions``. Energy per episode: dense MACs of
-every vision and LLM call (``torch`` FlopCounter, once per sequence length) x E_MAC of ``energy`` (ANN).
+every vision call (``torch`` FlopCounter, measured once) and LLM call (:func:`llm_macs`) x E_MAC (ANN).
 """
 
 from __future__ import annotations
 
 import logging
-import math
 from pathlib import Path
 
 import torch
@@ -54,7 +53,6 @@ class VLAAgent:
         self.meta, self.mode, self.split = self.vla.meta, instructions, str(split)
         self.e_mac = float(e_mac_pj) * 1e-12
         self._swap: dict[str, str] = {}
-        self._llm_macs: dict[int, int] = {}
         self._vision_macs: int | None = None
         self._black = None
         self.totals = {"vision_calls": 0, "steps": 0, "queries": 0}
@@ -132,17 +130,12 @@ class VLAAgent:
         return self._vision_macs
 
     def _answer_macs(self, visual: torch.Tensor, new_tokens: int) -> int:
-        """Prefill MACs (measured once per length) + each decoded token at the prefill's per-token cost."""
-        seq = self.vla.expand(self.ids)
-        n = len(seq)
-        if n not in self._llm_macs:
-            from spikevla_cli.energy import dense_macs
-
-            x = torch.tensor([seq], device=self.vla.device)
-            emb = self.vla.embed(x, visual)
-            self._llm_macs[n] = dense_macs(lambda e: self.vla.llm(inputs_embeds=e), emb)
-        prefill = self._llm_macs[n]
-        return prefill + math.ceil(prefill / n) * max(0, new_tokens - 1)
+        """LLM MACs of one answer: the prefill plus each decoded token (see :func:`llm_macs`)."""
+        n = len(self.vla.expand(self.ids))
+        total = llm_macs(self.vla.llm, n)
+        for k in range(1, max(1, new_tokens)):  # the first answer token comes from the prefill
+            total += llm_macs(self.vla.llm, 1, past=n + k - 1)
+        return total
 
     def episode_energy_j(self) -> float:
         return self.stats["macs"] * self.e_mac
@@ -153,3 +146,26 @@ class VLAAgent:
         return {"invalid_actions": float(self.stats["invalid_actions"]),
                 "vision_calls_per_step": self.stats["vision_calls"] / steps,
                 "vla_queries": float(self.stats["queries"])}  # fmt: skip
+
+
+def llm_macs(llm, tokens: int, past: int = 0) -> int:
+    """Dense MACs of a Llama forward over ``tokens`` new positions after ``past`` cached ones, logits for the last.
+
+    Every ``nn.Linear`` of the decoder (q/k/v/o, gate/up/down) per new token, attention ``q k^T`` and ``a v``
+    (``2 * layers * tokens * (past + tokens) * hidden``, SDPA counted unmasked as torch's FlopCounter does) and the
+    LM head once. Equal to :func:`spikevla_cli.energy.dense_macs` of the same call (tests/vla/test_agent.py).
+    """
+    base = llm.get_base_model() if hasattr(llm, "get_base_model") else llm
+    linear = sum(
+        m.in_features * m.out_features for m in base.model.modules() if isinstance(m, torch.nn.Linear)
+    )
+    c = base.config
+    attn = (
+        2
+        * c.num_hidden_layers
+        * tokens
+        * (past + tokens)
+        * c.num_attention_heads
+        * (c.hidden_size // c.num_attention_heads)
+    )
+    return tokens * linear + attn + base.lm_head.in_features * base.lm_head.out_features

@@ -75,3 +75,14 @@ def test_bad_agent_configs(tiny_ckpt, tmp_path) -> None:
         VLAAgent(str(tmp_path))
     with pytest.raises(SpikevlaError, match="agent.instructions=mine"):
         VLAAgent(str(tiny_ckpt), instructions="mine")
+
+
+def test_llm_macs_formula_equals_the_flop_counter(tiny_vla) -> None:
+    import torch
+
+    from spikevla_cli.energy import dense_macs
+    from spikevla_cli.vla.agent import llm_macs
+
+    llm = tiny_vla.llm
+    x = torch.randint(0, 50, (1, 23))
+    assert llm_macs(llm, 23) == dense_macs(lambda t: llm(input_ids=t, logits_to_keep=1), x)
