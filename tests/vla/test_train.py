@@ -1,0 +1,66 @@
+"""Trainer glue: contract metric names, signal/time checkpointing, resume resolution, accuracy per kind."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+from transformers import TrainerControl
+
+from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.vla.train import SaveAndStopCallback, TrackerCallback, action_metrics, resolve_resume
+
+
+def test_accuracy_overall_and_per_kind() -> None:
+    pred = SimpleNamespace(predictions=np.array([[1, 0], [0, 0], [1, 1], [1, 1], [0, 3]], float))
+    m = action_metrics(pred)
+    assert m == {"action_accuracy": 0.6, "action_accuracy_stop": 0.5, "action_accuracy_forward": 1.0,
+                 "action_accuracy_right": 0.0}  # fmt: skip
+
+
+def test_tracker_callback_uses_the_contract_names() -> None:
+    logged = []
+    tracker = SimpleNamespace(log_metrics=lambda m, step: logged.append((m, step)))
+    state = SimpleNamespace(is_world_process_zero=True, global_step=7)
+    logs = {"loss": 1.5, "learning_rate": 1e-4, "tokens_per_s": 900.0, "eval_loss": 1.2,
+            "eval_action_accuracy": 0.4, "eval_action_accuracy_stop": 0.9, "train_runtime": "12s"}  # fmt: skip
+    TrackerCallback(tracker).on_log(None, state, None, logs=logs)
+    assert logged == [({"train/loss": 1.5, "train/lr": 1e-4, "train/tokens_per_s": 900.0, "eval/loss": 1.2,
+                        "eval/action_accuracy": 0.4, "eval/action_accuracy/stop": 0.9}, 7)]  # fmt: skip
+
+
+def test_sigterm_checkpoints_and_stops_after_the_step() -> None:
+    cb = SaveAndStopCallback(every_s=None)
+    cb.install()
+    try:
+        os.kill(os.getpid(), signal.SIGTERM)  # handled: no exception, only a flag
+        control = cb.on_step_end(None, None, TrainerControl())
+    finally:
+        cb.uninstall()
+    assert control.should_save and control.should_training_stop and cb.stop_signal == signal.SIGTERM
+    assert signal.getsignal(signal.SIGTERM) is not cb._handle
+
+
+def test_wall_budget_and_periodic_saves() -> None:
+    cb = SaveAndStopCallback(every_s=1e-9, max_wall_s=3600)
+    c = cb.on_step_end(None, None, TrainerControl())
+    assert c.should_save and not c.should_training_stop
+    cb = SaveAndStopCallback(every_s=None, max_wall_s=1e-9)
+    c = cb.on_step_end(None, None, TrainerControl())
+    assert c.should_save and c.should_training_stop and cb.out_of_time
+
+
+def test_resume_takes_the_latest_checkpoint_of_a_run(tmp_path) -> None:
+    for step in (2, 10, 4):
+        d = tmp_path / "checkpoints" / f"checkpoint-{step}"
+        d.mkdir(parents=True)
+        (d / "trainer_state.json").write_text(json.dumps({"global_step": step}))
+    assert resolve_resume(str(tmp_path)).endswith("checkpoint-10")
+    assert resolve_resume(str(tmp_path / "checkpoints" / "checkpoint-4")).endswith("checkpoint-4")
+    assert resolve_resume(None) is None
+    with pytest.raises(SpikevlaError, match="train.resume="):
+        resolve_resume(str(tmp_path / "empty"))
