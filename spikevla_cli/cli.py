@@ -20,6 +20,13 @@ STAGES: dict[str, Stage | dict[str, Stage]] = {
     "convert": Stage(
         "convert", "convert", "spikevla_cli.stages.convert:run", "Spike-V: ANN->SNN vision encoder conversion"
     ),
+    "finetune": Stage(
+        "finetune",
+        "finetune",
+        "spikevla_cli.stages.finetune:run",
+        "VLA SFT: NaVILA-style SigLIP + projector + Llama on oracle trajectories",
+        config_path=CONFIG_PATH + ".finetune",
+    ),
     "train-policy": Stage(
         "train-policy",
         "train_policy",

@@ -35,6 +35,7 @@ class Stage:
     task: str
     help: str
     overrides: tuple[str, ...] = ()
+    config_path: str = CONFIG_PATH  # a stage with its own groups puts its directory first (conf/finetune)
 
 
 def load_task(stage: Stage) -> Callable:
@@ -60,7 +61,10 @@ def execute(stage: Stage, cfg: DictConfig) -> dict[str, float]:
         task = load_task(stage)
         seed_everything(cfg.seed)
         resolve_device(cfg.device)  # fail on a bad device before any compute or run is created
-        with signals.deferred(), tracking.start_run(cfg, stage.name) as tracker:
+        with (
+            signals.deferred(),
+            tracking.start_job_run(cfg, stage.name) as tracker,
+        ):  # rank 0 only under torchrun
             try:
                 signals.set_phase("run")
                 metrics = task(cfg, tracker) or {}
@@ -105,7 +109,7 @@ def hydra_entry(stage: Stage, args: Sequence[str]) -> None:
         raise SystemExit(2) from None
     overrides = [*stage.overrides, *overrides]
 
-    @hydra.main(version_base="1.3", config_path=CONFIG_PATH, config_name=stage.config)
+    @hydra.main(version_base="1.3", config_path=stage.config_path, config_name=stage.config)
     def _main(cfg: DictConfig) -> float | None:
         metrics = execute(stage, cfg)
         key = cfg.get("optimized_metric")  # lets Hydra sweepers (optuna, nevergrad) optimise a metric
