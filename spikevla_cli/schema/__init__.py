@@ -85,7 +85,7 @@ def _why(err: dict) -> str:
         return f"must be {op} {bound}"
     if kind == "literal_error":
         return f"expected {ctx.get('expected', '')}".replace("'", "")
-    if kind == "string_too_short":
+    if kind == "string_too_short" or (kind == "too_short" and isinstance(err.get("input"), str)):
         return "must not be empty"
     if kind in ("too_short", "too_long"):
         lo = ctx.get("min_length", ctx.get("max_length"))
