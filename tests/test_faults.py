@@ -50,6 +50,10 @@ def _kill_when(proc: subprocess.Popen, progress, target: int, delay: float, sign
     Kill points are placed by progress (episodes written, checkpoints saved), not by wall time: on a loaded box
     start-up time varies by minutes. Returns (exit code, stderr).
     """
+    while proc.poll() is None and not _handlers_installed(
+        proc.pid
+    ):  # the CLI's own code runs (start-up phase)
+        time.sleep(0.005)
     while proc.poll() is None and progress() < target:
         time.sleep(0.05)
     try:
@@ -58,6 +62,15 @@ def _kill_when(proc: subprocess.Popen, progress, target: int, delay: float, sign
         proc.send_signal(signum)
     _, err = proc.communicate(timeout=900)
     return proc.returncode, err
+
+
+def _handlers_installed(pid: int) -> bool:
+    """True once the CLI routes SIGTERM (a signal before that meets a bare interpreter, not spikevla)."""
+    try:
+        caught = int(Path(f"/proc/{pid}/status").read_text().split("SigCgt:")[1].split()[0], 16)
+    except (OSError, IndexError):
+        return False
+    return bool(caught & (1 << (signal.SIGTERM - 1)))
 
 
 def _check_exit(code: int, signum: int, new_runs: list, err: str) -> None:
