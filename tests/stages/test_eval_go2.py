@@ -98,8 +98,10 @@ def test_actor_energy_counts_operations_and_prices_them_by_the_preset(
     assert ann["energy_uj"] == pytest.approx(ann["energy/macs"] * price["paper"]["e_mac_pj"] * 1e-6, rel=1e-9)
     a, b = got["spike_a", "paper"], got["spike_a", "int8_45nm"]
     assert (a["energy/macs"], a["energy/acs"]) == (b["energy/macs"], b["energy/acs"])  # counts ignore prices
-    # binary spikes: at most one AC per synapse and step after the dense first layer (T=3, 240->16->16->120)
-    assert 0 < a["energy/acs"] <= 3 * (240 * 16 + 16 * 16 + 16 * 120)
+    # binary spikes: at most one AC per synapse and step after the dense encoder (T=3, 240->16->16->120, then the
+    # grouped decoder 120->12 with one AC per output spike)
+    assert a["energy/macs"] == 48 * 5  # the population encoder, charged dense
+    assert 0 < a["energy/acs"] <= 3 * (240 * 16 + 16 * 16 + 16 * 120 + 120)
     for m, p in [(a, "paper"), (b, "int8_45nm")]:
         expect = (m["energy/macs"] * price[p]["e_mac_pj"] + m["energy/acs"] * price[p]["e_ac_pj"]) * 1e-6
         assert m["energy_uj"] == pytest.approx(expect, rel=1e-9)
