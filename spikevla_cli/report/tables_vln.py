@@ -143,7 +143,8 @@ def _variant_rows(store: RunStore, wanted: dict[str, vla_runs.Variant | None], b
         why = ""
         for bench, nav in benches:
             runs = vln_runs(store, bench)
-            match = [r for r in runs if vla_runs.is_vla(r) and _matches(vla_runs.variant(r), need)]
+            match = [r for r in runs if vla_runs.is_vla(r) and vla_runs.own_instructions(r)
+                     and _matches(vla_runs.variant(r), need)]  # fmt: skip
             bcols = nav_cols(nav, bench.title, f"{bench.name}_" if prefix else "")
             if match:
                 cells.update(fill(match[0], bcols))

@@ -7,6 +7,8 @@ The report reads these run params (all logged by the tracker from the composed c
   ``agent.spiking.vision`` / ``agent.spiking.language`` (tab:vlt's "w/o V" = language only, "w/o L" = vision
   only); the spiking time steps ``agent.spiking.timesteps`` (or ``agent.timesteps``); ``agent.quantization``
   (null | int4 | int8, tab:quant);
+- ``agent.instructions`` (own | shuffled): a run with another episode's instruction (the "does it read the
+  instruction" ablation) gets its own row, ``VLA (ANN, shuffled instructions)``, and never fills a variant row;
 - the tag ``spikevla.variant`` (``tracking.tags.variant="..."``) overrides the derived label.
 """
 
@@ -70,7 +72,18 @@ def method(run: Run) -> str:
     if run.tags.get("spikevla.variant"):
         return run.tags["spikevla.variant"]
     agent = run.param("agent.name", default="?")
-    return variant(run).label if agent == "vla" else agent
+    if agent != "vla":
+        return agent
+    label = variant(run).label
+    if not own_instructions(run):
+        label = label[:-1] + f", {run.param('agent.instructions')} instructions)" if label.endswith(")") else (
+            f"{label} ({run.param('agent.instructions')} instructions)")  # fmt: skip
+    return label
+
+
+def own_instructions(run: Run) -> bool:
+    """False for the instruction ablation (each episode given another episode's instruction)."""
+    return run.param("agent.instructions", default="own") == "own"
 
 
 def order(label: str) -> tuple[int, str]:

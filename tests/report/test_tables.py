@@ -62,6 +62,11 @@ def test_vla_runs_fill_table1_vlt_and_quant_by_variant(mlflow_uri: str) -> None:
     log_run(
         client, VLN, "eval embedded", vln_params("vla", **{"agent.quantization": "int4"}), {**NAV, "sr": 0.3}
     )
+    shuffled = {
+        **ann,
+        "agent.instructions": "shuffled",
+    }  # the instruction ablation: its own row, never "VLA (ANN)"
+    log_run(client, VLN, "eval embedded", vln_params("vla", **shuffled), {**NAV, "sr": 0.05})
     _, t = _tables(mlflow_uri)
     vlt = t["vlt_embedded"]
     assert _row(vlt, "SpikeVLA (T=16)").cells["sr"] == pytest.approx(40.0)
@@ -74,7 +79,9 @@ def test_vla_runs_fill_table1_vlt_and_quant_by_variant(mlflow_uri: str) -> None:
     assert _row(quant, "VLA (INT4)").cells["sr"] == pytest.approx(30.0)
     assert _row(quant, "VLA (FP)").cells["mem_gb"] == pytest.approx(40.0 / 1024)
     assert _row(quant, "SpikeVLA").cells["sr"] == pytest.approx(40.0)  # any T when the row names none
-    assert "SpikeVLA (T=16) (n=4)" in [r.label for r in t["table1_embedded"].rows]
+    labels = [r.label for r in t["table1_embedded"].rows]
+    assert "SpikeVLA (T=16) (n=4)" in labels and "VLA (ANN, shuffled instructions) (n=4)" in labels
+    assert _row(t["table1_embedded"], "VLA (ANN) (n=4)").cells["sr"] == pytest.approx(50.0)
 
 
 def test_filters_by_tag_parent_status_and_experiment(mlflow_uri: str) -> None:

@@ -62,3 +62,20 @@ def test_failing_sweep_job_does_not_poison_the_sweep(
     runs = _runs(mlflow_uri)
     status = {r.data.params.get("snn.percentile", "parent"): r.info.status for r in runs}
     assert status == {"120": "FAILED", "99.0": "FINISHED", "parent": "FAILED"}
+
+
+def test_shipped_slurm_launcher_config_composes() -> None:
+    # conf/hydra/launcher/slurm.yaml: Hydra's submitit_slurm plugin with the documented spikevla settings
+    from hydra import compose, initialize_config_module
+    from hydra.core.global_hydra import GlobalHydra
+
+    GlobalHydra.instance().clear()
+    with initialize_config_module("spikevla_cli.conf", version_base="1.3"):
+        cfg = compose(
+            "train_policy", ["hydra/launcher=slurm", "hydra.launcher.partition=gpu"], return_hydra_config=True
+        )
+    GlobalHydra.instance().clear()
+    launcher = cfg.hydra.launcher
+    assert launcher._target_ == "hydra_plugins.hydra_submitit_launcher.submitit_launcher.SlurmLauncher"
+    assert (launcher.partition, launcher.timeout_min, launcher.gpus_per_node) == ("gpu", 240, 1)
+    assert launcher.submitit_folder.startswith("${hydra.sweep.dir}")  # nodes find the parent run id beside it
