@@ -5,7 +5,8 @@
 ``ratio`` = (env policy steps/s x substeps) / raw mj_step/s, both measured here in one run with the same
 model, solver options, number of envs and threads (raw = one ``mujoco.rollout`` call stepping the same
 states open-loop). Also reported: the Python-loop stepping mode, the menagerie's own solver options
-(elliptic cone, impratio 100, condim 6 feet) and a PPO iteration of each actor (collect s, learn s).
+(elliptic cone, impratio 100, condim 6 feet) and a PPO iteration of each actor (collect s, learn s, and
+``ppo_time_ratio_spike_a_over_ann`` = Spike-A seconds per iteration / the ANN's; target <= 2).
 With ``--json`` the last line is one JSON object (keys: ratio, env_steps_per_s, raw_mj_steps_per_s, ...).
 """
 
@@ -160,6 +161,9 @@ def main() -> None:
         for policy in ("spike_a", "ann"):
             for k, v in ppo_split(cfg, policy, a.num_envs, a.ppo_iters).items():
                 res[f"ppo_{policy}_{k}"] = v
+            res[f"ppo_{policy}_s_per_iter"] = res[f"ppo_{policy}_collect_s"] + res[f"ppo_{policy}_learn_s"]
+        # issue 11 target: a Spike-A PPO iteration within 2x of the ANN's, both measured in this run
+        res["ppo_time_ratio_spike_a_over_ann"] = res["ppo_spike_a_s_per_iter"] / res["ppo_ann_s_per_iter"]
     width = max(len(k) for k in res)
     print(f"{'quantity':<{width}}  value")
     for k, v in res.items():

@@ -44,6 +44,14 @@ VARIANTS: dict[str, tuple[dict, float]] = {
         {"readout": "membrane", "decoder_init": 0.1, "encoder": {"lam": "auto"}},
         1e-3,
     ),
+    "membrane lr1e-3 sigma_init2": (
+        {"readout": "membrane", "sigma_init": 2.0, "encoder": {"lam": "auto"}},
+        1e-3,
+    ),
+    "membrane lr1e-3 sigma_init3": (
+        {"readout": "membrane", "sigma_init": 3.0, "encoder": {"lam": "auto"}},
+        1e-3,
+    ),
 }
 
 
@@ -91,12 +99,15 @@ def main() -> None:
     ap.add_argument("--steps", type=int, default=200)
     ap.add_argument("--batch", type=int, default=512)
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--only", default="", help="run the variants whose name contains this text")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     x, y, norm, env_cfg = collect(args.teacher, 64, 150, seed=3)
     results = {}
     for name, (kw, lr) in VARIANTS.items():
+        if args.only not in name:
+            continue
         torch.manual_seed(0)
         gen = torch.Generator().manual_seed(1)
         actor = SpikingActor(x.shape[1], y.shape[1], [128, 128], timesteps=3, pop_dim=5, **kw)

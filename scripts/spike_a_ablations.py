@@ -4,9 +4,11 @@
     python scripts/spike_a_ablations.py multirun/train_policy/<time> [...] [--episodes 16] [--json]
 
 Every job directory (``<sweep>/<n>/`` with ``.hydra/overrides.yaml`` and ``checkpoints/last.pt``) is evaluated
-with ``spikevla eval go2`` (uniform commands, 16 episodes, seed 7, no video) into a private sqlite store under
-the sweep dir; rows are grouped by the swept key (policy.timesteps, policy.pop_dim, policy.kernel,
-policy.actor_dims, policy.critic_dims). With ``--json`` the last line is one JSON object {table: [rows]}.
+with one ``spikevla eval go2 -m checkpoint=...`` sweep (uniform commands, 16 episodes, seed 7, no video) into a
+private sqlite store ``eval.db`` beside the sweep dirs; rows are grouped by the swept key (policy.timesteps, policy.pop_dim, policy.kernel,
+policy.actor_dims, policy.critic_dims); the kernel sweep's ``laplacian`` job doubles as the baseline row of the
+other tables when their sweep leaves the baseline out. With ``--json`` the last line is one JSON object
+{table: [rows]}.
 """
 
 from __future__ import annotations
@@ -38,6 +40,10 @@ PAPER = {
                       "triangular": (25.15, 966.29, 2.35, 0.25, 4.42), "laplacian": (26.72, 983.94, 2.35, 0.31, 5.53)},
 }  # fmt: skip
 KEYS = tuple(PAPER)
+#: The paper's baseline (T=3, P=5, Laplacian, actor [128,128], critic [512,256,128]): a job of the kernel sweep
+#: with ``laplacian`` is also the baseline row of the other four tables (so a sweep may leave its baseline out).
+BASELINE = {"policy.timesteps": "3", "policy.pop_dim": "5", "policy.kernel": "laplacian",
+            "policy.actor_dims": "[128,128]", "policy.critic_dims": "[512,256,128]"}  # fmt: skip
 METRICS = ("lin_vel_error", "ang_vel_error", "mean_reward", "mean_episode_length", "fall_rate", "mem_mb",
            "energy_uj", "ace", "standing_lin_vel_error", "standing_ang_vel_error")  # fmt: skip
 
@@ -52,18 +58,21 @@ def swept(job: Path) -> tuple[str, str] | None:
     return None
 
 
-def evaluate(ckpt: Path, uri: str, episodes: int, run_dir: Path) -> dict[str, float]:
-    """Run `spikevla eval go2` on one checkpoint in a subprocess; read its metrics back from MLflow."""
+def evaluate(ckpts: list[Path], uri: str, episodes: int, sweep_dir: Path) -> dict[Path, dict[str, float]]:
+    """One `spikevla eval go2 -m checkpoint=a,b,...` subprocess for all checkpoints; metrics read from MLflow."""
     from mlflow.tracking import MlflowClient
 
-    cmd = [sys.executable, "-m", "spikevla_cli", "eval", "go2", f"checkpoint={ckpt}", "eval.video=false",
-           f"eval.episodes={episodes}", f"tracking.uri={uri}", f"hydra.run.dir={run_dir}"]  # fmt: skip
-    subprocess.run(cmd, check=True, cwd=REPO, env=os.environ.copy(), capture_output=True)
+    cmd = [sys.executable, "-m", "spikevla_cli", "eval", "go2", "-m", "checkpoint=" + ",".join(map(str, ckpts)),
+           "eval.video=false", f"eval.episodes={episodes}", f"tracking.uri={uri}", f"hydra.sweep.dir={sweep_dir}"]  # fmt: skip
+    subprocess.run(cmd, check=True, cwd=REPO, env=os.environ.copy())
     client = MlflowClient(uri)
     exp = client.get_experiment_by_name("spikevla-eval-go2")
-    runs = client.search_runs([exp.experiment_id], f"tags.`spikevla.checkpoint` = '{ckpt}'",
-                              order_by=["attributes.start_time DESC"], max_results=1)  # fmt: skip
-    return {m: float(runs[0].data.metrics[m]) for m in METRICS if m in runs[0].data.metrics}
+    out = {}
+    for ckpt in ckpts:
+        runs = client.search_runs([exp.experiment_id], f"tags.`spikevla.checkpoint` = '{ckpt}'",
+                                  order_by=["attributes.start_time DESC"], max_results=1)  # fmt: skip
+        out[ckpt] = {m: float(runs[0].data.metrics[m]) for m in METRICS if m in runs[0].data.metrics}
+    return out
 
 
 def table(key: str, rows: list[dict]) -> str:
@@ -90,17 +99,25 @@ def main() -> None:
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
     tables: dict[str, list[dict]] = {}
+    jobs: list[tuple[str, str, Path, Path]] = []
     for sweep in args.sweeps:
-        uri = f"sqlite:///{(sweep / 'eval_mlruns.db').resolve()}"
         for job in sorted(p for p in sweep.iterdir() if (p / ".hydra" / "overrides.yaml").is_file()):
             kv, ckpt = swept(job), job / "checkpoints" / "last.pt"
             if kv is None or not ckpt.is_file():
                 print(f"skip {job}: no swept key or no checkpoints/last.pt", file=sys.stderr)
                 continue
-            metrics = evaluate(ckpt.resolve(), uri, args.episodes, job / "eval")
-            tables.setdefault(kv[0], []).append({"value": kv[1], "job": str(job), "metrics": metrics})
-            print(f"{kv[0]}={kv[1]}: " + ", ".join(f"{k} {v:.4g}" for k, v in metrics.items()), flush=True)
+            jobs.append((kv[0], kv[1], job, ckpt.resolve()))
+    out_dir = args.sweeps[0].resolve().parent / "eval"
+    metrics = evaluate([j[3] for j in jobs], f"sqlite:///{out_dir}.db", args.episodes, out_dir)
+    for key, value, job, ckpt in jobs:
+        tables.setdefault(key, []).append({"value": value, "job": str(job), "metrics": metrics[ckpt]})
+        print(f"{key}={value}: " + ", ".join(f"{k} {v:.4g}" for k, v in metrics[ckpt].items()), flush=True)
+    base = next((r for r in tables.get("policy.kernel", []) if r["value"] == "laplacian"), None)
     for key, rows in tables.items():
+        if base is not None and key != "policy.kernel" and all(r["value"] != BASELINE[key] for r in rows):
+            rows.append({**base, "value": BASELINE[key]})
+        order = list(PAPER[key])
+        rows.sort(key=lambda r: order.index(r["value"]) if r["value"] in order else len(order))
         print(f"\n{key}\n{table(key, rows)}")
     if args.json:
         print(json.dumps(tables))

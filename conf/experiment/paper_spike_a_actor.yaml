@@ -5,4 +5,4 @@
 hydra:
   sweeper:
     params:
-      policy.actor_dims: "[128,128]","[256,128]","[256,256]"
+      policy.actor_dims: "[128,128],[256,128],[256,256]"

@@ -4,4 +4,4 @@
 hydra:
   sweeper:
     params:
-      policy.critic_dims: "[512,256,128]","[512,256,256]","[256,256,128]"
+      policy.critic_dims: "[512,256,128],[512,256,256],[256,256,128]"

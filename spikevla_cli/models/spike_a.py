@@ -119,7 +119,7 @@ class SpikingActor(nn.Module):
         sigma_init: float = 1.0,
         encoder: dict | None = None,
         neuron_cfg: dict | None = None,
-        readout: str = "membrane",
+        readout: str = "rate",  # conf default is membrane; rate here so pre-readout checkpoints load as trained
         head: str = "linear",
         head_scale: float = 3.0,
         decoder_init: float = 1.0,

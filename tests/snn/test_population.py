@@ -98,3 +98,26 @@ def test_bad_encoder_config_raises(kwargs: dict, match: str) -> None:
 def test_bad_timesteps_raises() -> None:
     with pytest.raises(SpikevlaError, match="policy.timesteps=0"):
         deterministic_if_encode(torch.ones(1, 2), timesteps=0)
+
+
+def test_if_encoder_epsilon_keeps_the_residual_that_fires_the_next_spike() -> None:
+    # A = 0.4999, theta 1, T 4. eps 1e-3: m = .4999, .9998, 1.4997* -> .5007, 1.0006* -> spikes at t = 3, 4.
+    # eps 0: the reset removes the full threshold: 1.4997* -> .4997, .9996 -> only one spike.
+    a = torch.tensor([[0.4999]])
+    assert deterministic_if_encode(a, 4, eps=1e-3)[:, 0, 0].tolist() == [0, 0, 1, 1]
+    assert deterministic_if_encode(a, 4, eps=0.0)[:, 0, 0].tolist() == [0, 0, 1, 0]
+
+
+@pytest.mark.parametrize("timesteps", [2, 3, 5])
+def test_lam_auto_makes_every_count_level_reachable_and_evenly_spaced(timesteps: int) -> None:
+    from spikevla_cli.models.spike_a import SpikingActor
+
+    lam = SpikingActor(4, 1, [4], timesteps=timesteps, encoder={"lam": "auto"}).enc_cfg["lam"]
+    assert lam == pytest.approx((timesteps + 1) / timesteps)
+    levels = timesteps + 1
+    # stimuli 0.01 inside each of the T+1 equal bins of [0, 1]: the count is the bin index
+    a = torch.tensor([[k / levels + d for k in range(levels) for d in (0.01, 1 / levels - 0.01)]])
+    counts = deterministic_if_encode(a, timesteps, lam=lam).sum(0)[0]
+    assert counts.tolist() == [k for k in range(levels) for _ in range(2)]
+    # lam = 1 (PopSAN): T spikes need A >= 1, i.e. the top level is unreachable for A < 1
+    assert deterministic_if_encode(torch.tensor([[0.999]]), timesteps).sum() == timesteps - 1

@@ -83,7 +83,7 @@ def test_spiking_actor_cheaper_than_same_size_ann(tiny_checkpoints, cli_override
         exp = client.get_experiment_by_name("spikevla-eval-go2")
         run = client.search_runs([exp.experiment_id], order_by=["attributes.start_time DESC"])[0]
         energies[policy] = run.data.metrics["energy_uj"]
-    # ANN 48->16->16->12 = 1,216 MACs * 4.6 pJ; Spike-A pays 240 MACs + spike-driven ACs at 0.9 pJ
+    # ANN 48->16->16->12 = 1,216 MACs * 4.6 pJ; Spike-A pays >= 240 encoder MACs + spike-driven ACs at 0.9 pJ
     assert energies["ann"] == pytest.approx(1216 * 4.6e-6, rel=1e-6)
     assert energies["spike_a"] > 240 * 4.6e-6
 

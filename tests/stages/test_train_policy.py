@@ -221,3 +221,30 @@ def test_interrupted_checkpoint_is_the_last_finished_iteration(
     client, runs = _runs(mlflow_uri)
     steps = sorted(h.step for h in client.get_metric_history(runs[-1].info.run_id, "train/loss/value"))
     assert steps == [finished + 1, finished + 2]
+
+
+@pytest.mark.parametrize(
+    ("preset", "key", "values"),
+    [
+        ("T", "policy.timesteps", "2,3,5"),
+        ("P", "policy.pop_dim", "2,3,5"),
+        ("kernels", "policy.kernel", "laplacian,gaussian,triangular,imq"),
+        ("actor", "policy.actor_dims", "[128,128],[256,128],[256,256]"),
+        ("critic", "policy.critic_dims", "[512,256,128],[512,256,256],[256,256,128]"),
+    ],
+)
+def test_paper_ablation_presets_sweep_the_paper_values(preset: str, key: str, values: str) -> None:
+    from hydra import compose, initialize_config_module
+    from hydra.core.global_hydra import GlobalHydra
+
+    GlobalHydra.instance().clear()
+    with initialize_config_module("spikevla_cli.conf", version_base="1.3"):
+        cfg = compose("train_policy", [f"experiment=paper_spike_a_{preset}"], return_hydra_config=True)
+    GlobalHydra.instance().clear()
+    assert cfg.hydra.sweeper.params[key] == values
+    # everything the paper fixes stays at its baseline unless swept
+    base = {"policy.timesteps": 3, "policy.pop_dim": 5, "policy.kernel": "laplacian"}
+    for k, v in base.items():
+        if k != key:
+            assert cfg.policy[k.split(".")[1]] == v
+    assert list(cfg.policy.actor_dims) == [128, 128] and list(cfg.policy.critic_dims) == [512, 256, 128]
