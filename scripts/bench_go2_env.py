@@ -138,6 +138,8 @@ def main() -> None:
     p.add_argument("--nthread", type=int, default=2)
     p.add_argument("--steps", type=int, default=200, help="control steps per measurement")
     p.add_argument("--ppo-iters", type=int, default=3, help="0 skips the PPO split")
+    p.add_argument("--repeats", type=int, default=3, help="alternating Spike-A / ANN PPO measurements")
+    p.add_argument("--ppo-only", action="store_true", help="skip the env / raw MuJoCo measurements")
     p.add_argument("--json", action="store_true")
     a = p.parse_args()
     torch.set_num_threads(1)
@@ -145,25 +147,41 @@ def main() -> None:
     cfg["nthread"] = a.nthread
     sub = int(cfg["physics"]["substeps"])
     res: dict[str, float] = {"num_envs": a.num_envs, "nthread": a.nthread, "substeps": sub}
-    res["raw_mj_steps_per_s"] = raw_steps_per_s(cfg["physics"], a.num_envs, a.nthread, a.steps * sub)
-    res["env_steps_per_s"] = env_steps_per_s(cfg, a.num_envs, a.steps)
-    res["ratio"] = res["env_steps_per_s"] * sub / res["raw_mj_steps_per_s"]
-    loop = copy.deepcopy(cfg)
-    loop["stepping"], loop["nthread"] = "loop", 1
-    res["loop_env_steps_per_s"] = env_steps_per_s(loop, a.num_envs, max(a.steps // 4, 10))
-    menag = copy.deepcopy(cfg)
-    menag["physics"].update(MENAGERIE_OPTIONS)
-    res["menagerie_options_raw_mj_steps_per_s"] = raw_steps_per_s(
-        menag["physics"], a.num_envs, a.nthread, a.steps
-    )
-    res["menagerie_options_env_steps_per_s"] = env_steps_per_s(menag, a.num_envs, max(a.steps // 4, 10))
+    if not a.ppo_only:
+        res["raw_mj_steps_per_s"] = raw_steps_per_s(cfg["physics"], a.num_envs, a.nthread, a.steps * sub)
+        res["env_steps_per_s"] = env_steps_per_s(cfg, a.num_envs, a.steps)
+        res["ratio"] = res["env_steps_per_s"] * sub / res["raw_mj_steps_per_s"]
+        loop = copy.deepcopy(cfg)
+        loop["stepping"], loop["nthread"] = "loop", 1
+        res["loop_env_steps_per_s"] = env_steps_per_s(loop, a.num_envs, max(a.steps // 4, 10))
+        menag = copy.deepcopy(cfg)
+        menag["physics"].update(MENAGERIE_OPTIONS)
+        res["menagerie_options_raw_mj_steps_per_s"] = raw_steps_per_s(
+            menag["physics"], a.num_envs, a.nthread, a.steps
+        )
+        res["menagerie_options_env_steps_per_s"] = env_steps_per_s(menag, a.num_envs, max(a.steps // 4, 10))
     if a.ppo_iters > 0:
-        for policy in ("spike_a", "ann"):
-            for k, v in ppo_split(cfg, policy, a.num_envs, a.ppo_iters).items():
-                res[f"ppo_{policy}_{k}"] = v
-            res[f"ppo_{policy}_s_per_iter"] = res[f"ppo_{policy}_collect_s"] + res[f"ppo_{policy}_learn_s"]
-        # issue 11 target: a Spike-A PPO iteration within 2x of the ANN's, both measured in this run
-        res["ppo_time_ratio_spike_a_over_ann"] = res["ppo_spike_a_s_per_iter"] / res["ppo_ann_s_per_iter"]
+        # issue 11 target: a Spike-A PPO iteration within 2x of the ANN's. The two actors are measured in
+        # alternation (--repeats rounds) so a change of the machine's load hits both; medians are reported.
+        rounds: dict[str, list[dict[str, float]]] = {"spike_a": [], "ann": []}
+        for _ in range(a.repeats):
+            for policy in ("spike_a", "ann"):
+                rounds[policy].append(ppo_split(cfg, policy, a.num_envs, a.ppo_iters))
+        for policy, rs in rounds.items():
+            for k in rs[0]:
+                res[f"ppo_{policy}_{k}"] = float(np.median([r[k] for r in rs]))
+            per_iter = [r["collect_s"] + r["learn_s"] for r in rs]
+            res[f"ppo_{policy}_s_per_iter"] = float(np.median(per_iter))
+            res[f"ppo_{policy}_s_per_iter_min"], res[f"ppo_{policy}_s_per_iter_max"] = (
+                min(per_iter),
+                max(per_iter),
+            )
+        ratios = [
+            (s["collect_s"] + s["learn_s"]) / (n["collect_s"] + n["learn_s"])
+            for s, n in zip(rounds["spike_a"], rounds["ann"], strict=True)
+        ]
+        res["ppo_time_ratio_spike_a_over_ann"] = float(np.median(ratios))
+        res["ppo_time_ratio_min"], res["ppo_time_ratio_max"] = min(ratios), max(ratios)
     width = max(len(k) for k in res)
     print(f"{'quantity':<{width}}  value")
     for k, v in res.items():

@@ -55,8 +55,11 @@ class SpikingNeuron(nn.Module):
         self._spike, self.width = SURROGATES[surrogate], float(width)
 
     def step(self, current: torch.Tensor, state: tuple | None) -> tuple[torch.Tensor, tuple]:
-        zeros = torch.zeros_like(current)
-        c, v, s = state if state is not None else (zeros, zeros, zeros)
+        if state is None:  # zero state: every kind charges to v = c = I (no zero tensors, fewer ops)
+            s = self._spike(current - self.th, self.width)
+            v = current - self.th * s if self.kind == "if" else current
+            return s, (current, v, s)
+        c, v, s = state
         if self.kind == "if":
             v = v + current
             s = self._spike(v - self.th, self.width)
