@@ -55,8 +55,11 @@ class SpikingNeuron(nn.Module):
         self._spike, self.width = SURROGATES[surrogate], float(width)
 
     def step(self, current: torch.Tensor, state: tuple | None) -> tuple[torch.Tensor, tuple]:
-        zeros = torch.zeros_like(current)
-        c, v, s = state if state is not None else (zeros, zeros, zeros)
+        if state is None:  # zero state: every kind charges to v = c = I (no zero tensors, fewer ops)
+            s = self._spike(current - self.th, self.width)
+            v = current - self.th * s if self.kind == "if" else current
+            return s, (current, v, s)
+        c, v, s = state
         if self.kind == "if":
             v = v + current
             s = self._spike(v - self.th, self.width)
@@ -119,7 +122,7 @@ class SpikingActor(nn.Module):
         sigma_init: float = 1.0,
         encoder: dict | None = None,
         neuron_cfg: dict | None = None,
-        readout: str = "membrane",
+        readout: str = "rate",  # conf default is membrane; rate here so pre-readout checkpoints load as trained
         head: str = "linear",
         head_scale: float = 3.0,
         decoder_init: float = 1.0,
