@@ -10,7 +10,7 @@ import pytest
 from spikevla_cli.vla.actions import merge_primitives
 from spikevla_cli.vla.sft_data import build_cache, load_shards, oracle_action, replay, rollout
 from spikevla_cli.vln.dataset import load_r2r
-from spikevla_cli.vln.sim import DiscreteSim, SimConfig
+from spikevla_cli.vln.embedded.sim import DiscreteSim, SimConfig
 
 DATA = Path(__file__).resolve().parents[2] / "data" / "vln" / "embedded"
 
@@ -20,8 +20,8 @@ def episodes():
     return load_r2r(DATA, "train")[0][:2]
 
 
-def _sim() -> DiscreteSim:
-    return DiscreteSim(DATA / "scenes", SimConfig(width=48, height=48, shortest_path_sensor=False))
+def _sim(sensor: bool = False) -> DiscreteSim:
+    return DiscreteSim(DATA / "scenes", SimConfig(width=48, height=48, shortest_path_sensor=sensor))
 
 
 def test_replay_labels_are_the_merged_ground_truth(episodes) -> None:
@@ -36,15 +36,15 @@ def test_replay_labels_are_the_merged_ground_truth(episodes) -> None:
 
 
 def test_oracle_look_ahead_matches_ground_truth_and_restores_the_pose(episodes) -> None:
-    sim, ep = _sim(), episodes[1]
+    sim, ep = _sim(sensor=True), episodes[1]
     sim.reset(ep)
     uv, heading = sim.uv.copy(), sim.heading
     assert oracle_action(sim) == merge_primitives(ep.gt_actions)[0]
-    assert np.array_equal(sim.uv, uv) and sim.heading == heading and sim.cfg.shortest_path_sensor is False
+    assert np.array_equal(sim.uv, uv) and sim.heading == heading and sim.cfg.shortest_path_sensor is True
 
 
 def test_noisy_rollout_labels_are_oracle_actions_from_the_visited_state(episodes) -> None:
-    sim, rng = _sim(), np.random.default_rng(0)
+    sim, rng = _sim(sensor=True), np.random.default_rng(0)
     frames, samples = rollout(sim, episodes[0], 32, 8, noise=0.5, rng=rng, max_steps=60)
     assert len(samples) > 1 and samples[-1][1].kind in ("stop", "forward", "left", "right")
     clean = [s[1] for s in replay(_sim(), episodes[0], 32, 8)[1]]
