@@ -107,12 +107,14 @@ def sft_dataset(cfg: DictConfig, episodes: EpisodeSet, vla, train: bool):
 
         return VLNCEDataset(episodes.annotations, d.root, vla, int(d.stop_duplicates) if train else 1)
     from spikevla_cli.vla.sft_data import build_cache, load_shards
-    from spikevla_cli.vln.sim import DiscreteSim, SimConfig
+    from spikevla_cli.vln.embedded.sim import DiscreteSim, SimConfig
 
     s = d.sensor
     sim_cfg = SimConfig(forward_step=float(s.forward_step), turn_angle=float(s.turn_angle), radius=float(s.radius),
                         sensor_height=float(s.position_y), width=int(s.width), height=int(s.height),
-                        hfov=float(s.hfov), render=True, shortest_path_sensor=False)  # fmt: skip
+                        hfov=float(s.hfov), render=True,
+                        # the oracle's planning graph exists only with the sensor on (noisy rollouts need it)
+                        shortest_path_sensor=any(float(x) > 0 for x in d.noise) if train else False)  # fmt: skip
     dirs, instructions, shard_group = [], [], []
     for g, (root, eps) in enumerate(episodes.groups):
         spec = {
