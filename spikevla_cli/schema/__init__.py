@@ -174,4 +174,4 @@ def _raw(cfg: Any, key: str) -> str:
         return "?"
 
 
-from spikevla_cli.schema import convert, policy, vln  # noqa: E402, F401  (each module registers its schema)
+from spikevla_cli.schema import convert, policy, stages_extra, vln  # noqa: E402, F401  (each module registers its schema)

@@ -116,7 +116,7 @@ def _allowed_actor(v: str) -> str:
 
 
 class Encoder(Section):
-    lam: PosFloat = None
+    lam: PosFloat | Literal["auto"] = None  # auto = theta*(T+1)/T: every spike count 0..T reachable
     theta: PosFloat = None
     eps: NonNegFloat = None
 
@@ -146,6 +146,11 @@ class Policy(Section):
     sigma_init: PosFloat = None
     encoder: Encoder = None
     neuron_cfg: NeuronCfg = None
+    readout: Literal["membrane", "rate"] = None  # the paper's decoder equation vs its text
+    head: Literal["linear", "tanh"] = None
+    head_scale: PosFloat = None
+    decoder_init: PosFloat = None
+    learning_rate: PosFloat = None
 
 
 class Algorithm(Section):
