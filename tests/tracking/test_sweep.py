@@ -56,9 +56,11 @@ def test_failing_sweep_job_does_not_poison_the_sweep(
     code = run_cli(["convert", "-m", *SMOKE, "snn.percentile=120,99.0", *launcher, *cli_overrides])
     assert code == 2
     err = capsys.readouterr().err + "".join(p.read_text() for p in (tmp_path / "sweep").rglob("*.err"))
-    assert (
-        "snn.percentile=120" in err
-    )  # submitit jobs write their stderr to <sweep dir>/.submitit/<job>/*.err
+    assert "1 of 2 sweep jobs failed" in err
+    if "joblib" not in " ".join(
+        launcher
+    ):  # loky workers' stderr is their own; submitit's lands in .submitit/*/*.err
+        assert "spikevla convert: error: snn.percentile=120" in err
     runs = _runs(mlflow_uri)
     status = {r.data.params.get("snn.percentile", "parent"): r.info.status for r in runs}
     assert status == {"120": "FAILED", "99.0": "FINISHED", "parent": "FAILED"}
@@ -78,4 +80,6 @@ def test_shipped_slurm_launcher_config_composes() -> None:
     launcher = cfg.hydra.launcher
     assert launcher._target_ == "hydra_plugins.hydra_submitit_launcher.submitit_launcher.SlurmLauncher"
     assert (launcher.partition, launcher.timeout_min, launcher.gpus_per_node) == ("gpu", 240, 1)
-    assert launcher.submitit_folder.startswith("${hydra.sweep.dir}")  # nodes find the parent run id beside it
+    assert (
+        launcher.submitit_folder == f"{cfg.hydra.sweep.dir}/.submitit/%j"
+    )  # nodes find the parent run id beside it
