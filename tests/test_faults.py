@@ -24,7 +24,7 @@ from mlflow.tracking import MlflowClient
 REPO = Path(__file__).resolve().parents[1]
 SIGNALS = [signal.SIGKILL, signal.SIGINT, signal.SIGTERM]
 EXPECTED_CODE = {signal.SIGKILL: -9, signal.SIGINT: 130, signal.SIGTERM: 143}
-EVAL = ["eval", "embedded", "agent=oracle", "eval.episodes=6", "backend.render=false", "eval.plot_episodes=0",
+EVAL = ["eval", "embedded", "agent=oracle", "eval.episodes=30", "backend.render=false", "eval.plot_episodes=0",
         "eval.video_episodes=0", "eval.progress=false"]  # fmt: skip
 TRAIN = ["train-policy", "experiment=policy_smoke", "train.save_interval=1", "env.episode_length_s=0.2"]
 ITERATIONS = 6
@@ -119,7 +119,7 @@ def test_eval_embedded_survives_random_kills(tmp_path: Path, rng: random.Random)
 
     for i in range(KILLS):
         signum, before = SIGNALS[i % 3], episodes()
-        target, delay = before + rng.randint(0, len(ref) - before - 1), rng.uniform(0.0, 0.5)
+        target, delay = before + rng.randint(0, (len(ref) - before) // 2), rng.uniform(0.0, 0.1)
         known = {r.info.run_id for r in _runs(uri)}
         code, err = _kill_when(_launch(EVAL, uri, run_dir), episodes, target, delay, signum)
         _check_exit(code, signum, [r for r in _runs(uri) if r.info.run_id not in known], err)
