@@ -1,7 +1,7 @@
 # @package _global_
 # Spike-A actor sizes (paper tab:action_ablation_A): `spikevla train-policy -m experiment=paper_spike_a_actor`
 # (the paper stars [256,128] here but uses [128,128] in its T and P tables; [128,128] is this project's default).
-# CPU budget used for docs/policy.md: add `env.num_envs=64 train.iterations=150`; then `python scripts/spike_a_ablations.py`.
+# 2-core budget of docs/policy.md: `bash scripts/run_spike_a_ablations.sh`; evaluate: `python scripts/spike_a_ablations.py <sweep dir>`.
 hydra:
   sweeper:
     params:
