@@ -7,7 +7,8 @@
 
 Prints a table (steps/s, ms per step, render / simulation / metrics+agent shares of the wall time) and with
 ``--json`` one JSON line last with at least ``steps_per_s`` (the median of ``--repeats`` runs, each run's value
-in ``steps_per_s_runs``) and the load average while it ran. Scene loading (visibility graphs, GL contexts) is
+in ``steps_per_s_runs``), ``steps_per_cpu_s`` (steps per CPU second of this process: what a free core would
+give) and the load average while it ran. Scene loading (visibility graphs, GL contexts) is
 excluded from the step loop (``setup_s``); the geodesic per goal and per step is simulation time.
 """
 
@@ -67,23 +68,26 @@ def main() -> None:
     load0 = os.getloadavg()[0]
     for _ in range(max(1, args.repeats)):
         sim.timers = {"render": 0.0, "sim": 0.0}
-        steps, t0 = 0, time.perf_counter()
+        steps, t0, c0 = 0, time.perf_counter(), time.process_time()
         succ = sim_s = 0.0
         for ep in eps:
             rec = run_episode(sim, OracleAgent(), ep, 500, {})
             steps += rec["steps"]
             succ += rec["success"]
             sim_s += rec.get("sim_time_s", 0.0)
-        wall = time.perf_counter() - t0
-        runs.append((steps / wall, wall, dict(sim.timers), steps, succ, sim_s))
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+        runs.append((steps / wall, wall, dict(sim.timers), steps, succ, sim_s, steps / cpu))
     sim.close()  # free GL contexts before interpreter shutdown
     med = sorted(runs, key=lambda r: r[0])[len(runs) // 2]
-    sps, wall, timers, steps, succ, sim_s = med
+    sps, wall, timers, steps, succ, sim_s, per_cpu = med
     render, simt = timers["render"], timers["sim"]
     row = {
         "steps_per_s": sps,
         "steps_per_s_runs": [round(r[0], 1) for r in runs],
         "ms_per_step": 1000 * wall / steps,
+        # on a busy machine the wall clock measures the queue; CPU seconds of this process measure the work
+        "steps_per_cpu_s": per_cpu,
+        "steps_per_cpu_s_runs": [round(r[6], 1) for r in runs],
         "render_share": render / wall,
         "sim_share": simt / wall,
         "other_share": max(0.0, 1 - (render + simt) / wall),

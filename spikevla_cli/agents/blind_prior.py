@@ -99,37 +99,37 @@ class BlindPriorAgent:
         self.prior = GoalPrior(eps, houses)
 
     def _house(self, scene_id: str):
+        """(house, graph, planning graph, candidates, ``near[i, j]``: candidate j within reach of i), cached."""
         if scene_id not in self._houses:
             if len(self._houses) > 8:
                 self._houses.clear()
             h = House.load(resolve_scene(self.scenes_dir, scene_id)[1])
             g = VisGraph(h, self.radius)
-            self._houses[scene_id] = (h, g, VisGraph(h, self.radius + 0.1), candidates(h, g))
+            cands = candidates(h, g)
+            pts = np.array([c[0] for c in cands])
+            near = np.linalg.norm(pts[:, None] - pts[None], axis=-1) < self.sd  # geodesic >= euclidean
+            for i, j in zip(*np.nonzero(near), strict=True):
+                near[i, j] = i == j or g.geodesic(pts[j], pts[i]) < self.sd
+            self._houses[scene_id] = (h, g, VisGraph(h, self.radius + 0.1), cands, near)
         return self._houses[scene_id]
 
     def choose(self, episode: VLNEpisode) -> np.ndarray:
         """The candidate maximising sum_c' P(c') [d(c, c') < success_distance]; plan frame ``(2,)``."""
         if self.prior is None:
             raise SpikevlaError("agent=blind_prior: prepare(data_dir, scenes_dir) was not called")
-        house, g, _, cands = self._house(episode.scene_id)
+        house, g, _, cands, near = self._house(episode.scene_id)
         s = to_plan(episode.start_position)
         start_room = house.room_at(*s).name
-        pts = np.array([c[0] for c in cands])
         w = np.array([
             self.prior.weight(rk, k, g.geodesic(s, p), house.room_at(*p).name == start_room)
             for p, rk, k in cands
         ])  # fmt: skip
-        w = w / max(w.sum(), 1e-300)
-        close = np.linalg.norm(pts[:, None] - pts[None], axis=-1) < self.sd  # geodesic >= euclidean
-        score = np.zeros(len(pts))
-        for i in range(len(pts)):
-            js = np.nonzero(close[i])[0]
-            score[i] = sum(w[j] for j in js if j == i or g.geodesic(pts[j], pts[i]) < self.sd)
-        return pts[int(np.argmax(score))]
+        score = near @ (w / max(w.sum(), 1e-300))
+        return np.array(cands[int(np.argmax(score))][0])
 
     def reset(self, episode: VLNEpisode) -> None:
         self.target = self.choose(episode)
-        house, g, plan, _ = self._house(episode.scene_id)
+        house, g, plan, _, _ = self._house(episode.scene_id)
         self.follower = ShortestPathFollower(g, plan, stop_radius=0.5)
         self.uv = to_plan(episode.start_position)
         self.heading = heading_of_yaw(quat_to_yaw(episode.start_rotation))

@@ -35,7 +35,10 @@ def lattice(graph: VisGraph, step: float = 0.2) -> np.ndarray:
 def chance_fraction(graph: VisGraph, goal: np.ndarray, pts: np.ndarray, radius: float = 3.0) -> float:
     """Share of the lattice ``pts`` whose geodesic distance to ``goal`` is below ``radius``."""
     near = pts[np.linalg.norm(pts - goal, axis=1) < radius]  # geodesic >= euclidean
-    hit = sum(graph.geodesic(p, goal) < radius for p in near)
+    seen = graph._visible_from(
+        np.asarray(goal, dtype=np.float64), near
+    )  # straight line: geodesic = euclidean
+    hit = int(seen.sum()) + sum(graph.geodesic(p, goal) < radius for p in near[~seen])
     return hit / max(1, len(pts))
 
 
@@ -54,7 +57,8 @@ def targets(house: House, graph: VisGraph) -> np.ndarray:
 
 def random_landmark_sr(graph: VisGraph, goal: np.ndarray, tg: np.ndarray, radius: float = 3.0) -> float:
     near = tg[np.linalg.norm(tg - goal, axis=1) < radius]
-    return sum(graph.geodesic(t, goal) < radius for t in near) / max(1, len(tg))
+    seen = graph._visible_from(np.asarray(goal, dtype=np.float64), near)
+    return (int(seen.sum()) + sum(graph.geodesic(t, goal) < radius for t in near[~seen])) / max(1, len(tg))
 
 
 def geodesic_error(graph: VisGraph, lower: VisGraph, pairs: list[tuple[np.ndarray, np.ndarray]]) -> float:

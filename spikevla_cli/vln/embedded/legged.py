@@ -52,6 +52,11 @@ def build_legged_model(house: House, ctrl, cfg: SimConfig, cam_pos) -> mujoco.Mj
         )
     spec.visual.quality.shadowsize = 0  # software rendering: see scene_xml.py
     spec.visual.quality.offsamples = 0
+    spec.visual.quality.numquads, spec.visual.quality.numslices, spec.visual.quality.numstacks = (
+        1,
+        10,
+        6,
+    )  # sim.py
     for mat in spec.materials:  # the menagerie floor's reflectance is a second render pass (~2x per frame)
         mat.reflectance = 0.0
     for light in spec.lights:

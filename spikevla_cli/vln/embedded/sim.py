@@ -71,13 +71,16 @@ class EmbeddedScene:
 
         self.house = House.load(layout)
         self.graph = VisGraph(self.house, cfg.radius)
-        self.plan = (
-            VisGraph(self.house, cfg.radius + cfg.plan_margin) if cfg.shortest_path_sensor else self.graph
-        )
+        self._plan: VisGraph | None = None
         try:
             self.model = mujoco.MjModel.from_xml_path(str(xml))
         except ValueError as e:
             raise SpikevlaError(f"{xml}: invalid MJCF scene ({str(e).splitlines()[0]})") from e
+        # coarser tessellation: MuJoCo splits every box face into numquads^2 quads and round geoms into
+        # slices x stacks for per-vertex lighting; with directional lights a flat face looks the same either way,
+        # and software (OSMesa) rendering is vertex-bound here: 6.6 -> 2.9 ms CPU per 224x224 frame (measured)
+        self.model.vis.quality.numquads, self.model.vis.quality.numslices = 1, 10
+        self.model.vis.quality.numstacks = 6
         self.data = mujoco.MjData(self.model)
         # lights and geom poses once: the house is static, only the camera moves
         mujoco.mj_forward(self.model, self.data)
@@ -90,6 +93,13 @@ class EmbeddedScene:
         self._renderer = None
         self._seg: dict[tuple[int, int], object] = {}
         self.cfg = cfg
+
+    @property
+    def plan(self) -> VisGraph:
+        """The oracle's planning graph (radius + plan_margin), built on first use (habitat's sensor too)."""
+        if self._plan is None:
+            self._plan = VisGraph(self.house, self.cfg.radius + self.cfg.plan_margin)
+        return self._plan
 
     def _make_renderer(self, height: int, width: int):
         import mujoco

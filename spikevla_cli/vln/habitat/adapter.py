@@ -60,10 +60,20 @@ def habitat_config(cfg: DictConfig, data_dir: Path, scenes_dir: Path) -> Any:
         f"{sens}.position=[0.0,{float(task.rgb.position_y)},0.0]",
         *[str(o) for o in be.get("overrides", [])],
     ]
+    from hydra.core.global_hydra import GlobalHydra
+
+    # habitat-lab composes its config with its own Hydra; inside `spikevla` (a Hydra app) the global instance is
+    # taken, so it is set aside for the call and put back afterwards
+    outer = GlobalHydra.instance().hydra
+    GlobalHydra.instance().clear()
     try:
         hcfg = get_config(str(be.config), overrides)
     except Exception as e:  # noqa: BLE001 - hydra/omegaconf raise many types for a bad override
         raise SpikevlaError(f"backend.config={be.config}: habitat-lab rejected the config ({e})") from e
+    finally:
+        GlobalHydra.instance().clear()
+        if outer is not None:
+            GlobalHydra.instance().initialize(outer)
     if bench.format == "rxr":
         gts = [str(data_dir / split / f"{split}_{r}_gt.json.gz") for r in bench.roles]
     else:

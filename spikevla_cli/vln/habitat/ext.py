@@ -248,6 +248,7 @@ class EmbeddedSim(Simulator):
             self.habitat_config.agents.main_agent
         )  # NavigationTask.overwrite_sim_config wrote the start pose
         self._dsim.set_pose(list(agent.start_position), quat_to_yaw(list(agent.start_rotation)))
+        self._dsim.follower.reset()  # the oracle plans afresh from the start pose, as DiscreteSim.reset does
         self._dsim.collided = False
         return self._observe()
 
