@@ -100,8 +100,13 @@ def test_actor_energy_counts_operations_and_prices_them_by_the_preset(
     assert (a["energy/macs"], a["energy/acs"]) == (b["energy/macs"], b["energy/acs"])  # counts ignore prices
     # binary spikes: at most one AC per synapse and step after the dense encoder (T=3, 240->16->16->120, then the
     # grouped decoder 120->12 with one AC per output spike)
-    assert a["energy/macs"] == 48 * 5  # the population encoder, charged dense
-    assert 0 < a["energy/acs"] <= 3 * (240 * 16 + 16 * 16 + 16 * 120 + 120)
+    # dense MACs: 240 receptive fields + 240 lambda scalings (lam=auto != 1) + the membrane readout's 12*10
+    assert (a["energy/encoder_macs"], a["energy/readout_macs"]) == (2 * 48 * 5, 12 * 10)
+    assert a["energy/macs"] == 2 * 48 * 5 + 12 * 10
+    # ACs: encoder accumulates (T*240) + resets (<= one per step and neuron), SOPs (<= fan-out of every input
+    # neuron at every step) + a bias add per output and step, the readout's time mean and bias adds
+    sops = 3 * (240 * 16 + 16 * 16 + 16 * 120)
+    assert 0 < a["energy/acs"] <= 3 * 240 * 2 + sops + 3 * (16 + 16 + 120) + 2 * 120 + 12
     for m, p in [(a, "paper"), (b, "int8_45nm")]:
         expect = (m["energy/macs"] * price[p]["e_mac_pj"] + m["energy/acs"] * price[p]["e_ac_pj"]) * 1e-6
         assert m["energy_uj"] == pytest.approx(expect, rel=1e-9)
