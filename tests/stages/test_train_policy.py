@@ -210,7 +210,9 @@ def test_interrupted_checkpoint_is_the_last_finished_iteration(
     SIGTERM lets it finish (iter=5, its updated weights); the resume continues at iter+1, nothing skipped."""
     _interrupt_on_update(monkeypatch, 5, how)
     tiny = [o for o in TINY if not o.startswith("train.iterations")] + ["train.iterations=8"]
-    assert run_cli(["train-policy", *tiny, *cli_overrides]) == (130 if how == "ctrl_c" else 143)  # 128 + signum
+    assert run_cli(["train-policy", *tiny, *cli_overrides]) == (
+        130 if how == "ctrl_c" else 143
+    )  # 128 + signum
     ckpts = tmp_path / "run" / "checkpoints"
     cut = torch.load(ckpts / "interrupted.pt", weights_only=True)
     model4 = torch.load(ckpts / "model_4.pt", weights_only=True)["actor_state_dict"]
