@@ -67,8 +67,7 @@ class Report(Section):
     parent_run: Name | None = None
     tag: Name | None = None
     status: list[Literal["FINISHED", "FAILED", "KILLED", "RUNNING"]] = None
-    paper_values: OnOff = None
-    formats: list[Literal["md", "tex"]] = None
+    # paper_values and formats are checked by the stage itself (report/ names the allowed values)
     out: Name | None = None
     main: Name = None
     plots: Bool = None
