@@ -5,7 +5,7 @@ hydra:
   mode: MULTIRUN
   sweeper:
     params:
-      agent: oracle,random,forward   # the privileged oracle bounds the benchmark, random/forward are the floor
+      agent: oracle,random,forward,blind_prior   # oracle bounds the benchmark; random/forward are the floor; blind_prior exploits its priors (never reads the instruction)
 benchmark:
   split: val_unseen
 tracking:
