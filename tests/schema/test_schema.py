@@ -117,3 +117,34 @@ def test_registry_binds_a_new_stage_and_refuses_a_second_schema() -> None:
 
     finally:
         SCHEMAS.pop("_test_stage")
+
+
+def _compose_finetune(overrides: list[str]):
+    # finetune has its own config directory (conf/finetune: model/, data/) first on its search path
+    GlobalHydra.instance().clear()
+    with initialize_config_module("spikevla_cli.conf.finetune", version_base="1.3"):
+        return compose("finetune", overrides=overrides)
+
+
+def test_finetune_defaults_validate_and_bad_values_name_their_key() -> None:
+    validate("finetune", _compose_finetune([]))
+    for override, message in [
+        ("train.lr=0", "train.lr=0: must be > 0"),
+        ("train.batch_size=abc", "train.batch_size=abc: expected an integer"),
+        ("precision=fp16", "precision=fp16"),
+        ("train.lora_config.dropout=1.5", "train.lora_config.dropout=1.5: must be <= 1"),
+    ]:
+        with pytest.raises(SpikevlaError) as err:
+            validate("finetune", _compose_finetune([override]))
+        assert str(err.value).startswith(message), (override, str(err.value))
+
+
+def test_report_bad_values_name_their_key() -> None:
+    for override, message in [
+        ("report.trajectories=-1", "report.trajectories=-1: must be >= 0"),
+        ("report.max_runs=0", "report.max_runs=0: must be > 0"),
+        ("report.status=[DONE]", "report.status"),
+    ]:
+        with pytest.raises(SpikevlaError) as err:
+            validate("report", _compose("report", [override]))
+        assert str(err.value).startswith(message), (override, str(err.value))
