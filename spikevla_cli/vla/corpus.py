@@ -106,6 +106,8 @@ def sft_dataset(cfg: DictConfig, episodes: EpisodeSet, vla, train: bool):
         from spikevla_cli.vla.vlnce_data import VLNCEDataset
 
         return VLNCEDataset(episodes.annotations, d.root, vla, int(d.stop_duplicates) if train else 1)
+    from functools import partial
+
     from spikevla_cli.vla.sft_data import build_cache, load_shards
     from spikevla_cli.vln.embedded.sim import DiscreteSim, SimConfig
 
@@ -128,8 +130,9 @@ def sft_dataset(cfg: DictConfig, episodes: EpisodeSet, vla, train: bool):
             "max_steps": int(d.max_steps),
             "sensor": OmegaConf.to_container(s, resolve=True),
         }
-        shards = build_cache(eps, lambda r=root: DiscreteSim(r / "scenes", sim_cfg), Path(str(d.cache_dir)),
-                             spec, int(d.shard_episodes), bool(cfg.progress))  # fmt: skip
+        shards = build_cache(eps, partial(DiscreteSim, root / "scenes", sim_cfg), Path(str(d.cache_dir)),
+                             spec, int(d.shard_episodes), bool(cfg.progress),
+                             workers=int(d.get("render_workers") or 1))  # fmt: skip
         dirs += shards
         shard_group += [g] * len(shards)
         instructions.append([e.instruction_text for e in eps])

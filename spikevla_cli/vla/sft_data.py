@@ -100,14 +100,57 @@ def cache_key(spec: dict) -> str:
     return hashlib.sha256(json.dumps({"v": CACHE_VERSION, **spec}, sort_keys=True).encode()).hexdigest()[:16]
 
 
+def _render_shard(sim, episodes: Sequence, shard: list, d: Path, spec: dict, s: int, policy) -> int:
+    """Render one shard's rollouts into ``d`` (``frames.u8``, ``samples.npz``, then ``done``)."""
+    d.mkdir(exist_ok=True)
+    rng = np.random.default_rng([int(spec["seed"]), s])  # per shard: the same data for any number of workers
+    rows, kinds, reps, instr, n_frames = [], [], [], [], 0
+    with open(d / "frames.u8", "wb") as f:
+        for i, lvl in shard:
+            seen, samples = rollout(
+                sim, episodes[i], int(spec["image_size"]), int(spec["frames"]), float(lvl), rng,
+                int(spec["max_steps"]), policy,
+            )  # fmt: skip
+            f.write(np.stack(seen).tobytes())
+            for idx, lab in samples:
+                rows.append([j + n_frames if j >= 0 else -1 for j in idx])
+                kinds.append(lab.action_id)
+                reps.append(lab.repeat)
+                instr.append(i)
+            n_frames += len(seen)
+    np.savez(d / "samples.npz", frames=np.asarray(rows, np.int32), kind=np.asarray(kinds, np.int8),
+             repeat=np.asarray(reps, np.int8), instruction=np.asarray(instr, np.int32))  # fmt: skip
+    (d / "done").write_text(json.dumps({"frames": n_frames, "samples": len(rows)}))
+    return len(shard)
+
+
+_WORKER: dict = {}  # one render worker's state (set by its initializer)
+
+
+def _worker_init(factory: Callable, episodes: Sequence, shards: list, root: Path, spec: dict) -> None:
+    import torch
+
+    torch.set_num_threads(1)
+    _WORKER.update(sim=factory(), episodes=episodes, shards=shards, root=root, spec=spec)
+
+
+def _worker_shard(s: int) -> int:
+    w = _WORKER
+    return _render_shard(w["sim"], w["episodes"], w["shards"][s], w["root"] / f"shard_{s:04d}", w["spec"], s, None)
+
+
 def build_cache(
     episodes: Sequence, sim_factory: Callable, root: Path, spec: dict, shard_episodes: int = 250,
-    progress: bool = True, policy: Callable | None = None,
+    progress: bool = True, policy: Callable | None = None, workers: int = 1,
 ) -> list[Path]:  # fmt: skip
     """Render the samples of ``episodes`` for every noise level in ``spec['noise']``; returns the shard dirs.
 
     ``spec``: ``image_size``, ``frames``, ``noise`` (list of levels; one rollout per level and episode),
     ``seed``, ``max_steps`` and anything else that identifies the data (it is hashed into the directory name).
+    ``workers > 1`` renders shards in that many spawned processes (``sim_factory`` must pickle, e.g. a
+    ``functools.partial``; each worker has its own simulator); every shard
+    is seeded by its index, so the cache is byte-identical for any number of workers. A DAgger ``policy``
+    (a model) renders in this process only.
     """
     from tqdm import tqdm
 
@@ -116,39 +159,26 @@ def build_cache(
     (root / "spec.json").write_text(json.dumps(spec, indent=1, default=str))
     jobs = [(i, lvl) for lvl in spec["noise"] for i in range(len(episodes))]
     shards = [jobs[k : k + shard_episodes] for k in range(0, len(jobs), shard_episodes)]
-    dirs = []
-    sim = None
+    dirs = [root / f"shard_{s:04d}" for s in range(len(shards))]
+    todo = [s for s, d in enumerate(dirs) if not (d / "done").is_file()]
     bar = tqdm(total=len(jobs), disable=not progress, desc="SFT rollouts")
-    for s, shard in enumerate(shards):
-        d = root / f"shard_{s:04d}"
-        dirs.append(d)
-        if (d / "done").is_file():
-            bar.update(len(shard))
-            continue
-        sim = sim or sim_factory()
-        d.mkdir(exist_ok=True)
-        rng = np.random.default_rng([int(spec["seed"]), s])
-        rows, kinds, reps, instr, n_frames = [], [], [], [], 0
-        with open(d / "frames.u8", "wb") as f:
-            for i, lvl in shard:
-                seen, samples = rollout(
-                    sim, episodes[i], int(spec["image_size"]), int(spec["frames"]), float(lvl), rng,
-                    int(spec["max_steps"]), policy,
-                )  # fmt: skip
-                f.write(np.stack(seen).tobytes())
-                for idx, lab in samples:
-                    rows.append([j + n_frames if j >= 0 else -1 for j in idx])
-                    kinds.append(lab.action_id)
-                    reps.append(lab.repeat)
-                    instr.append(i)
-                n_frames += len(seen)
-                bar.update(1)
-        np.savez(d / "samples.npz", frames=np.asarray(rows, np.int32), kind=np.asarray(kinds, np.int8),
-                 repeat=np.asarray(reps, np.int8), instruction=np.asarray(instr, np.int32))  # fmt: skip
-        (d / "done").write_text(json.dumps({"frames": n_frames, "samples": len(rows)}))
+    bar.update(len(jobs) - sum(len(shards[s]) for s in todo))
+    if workers > 1 and policy is None and len(todo) > 1:
+        import multiprocessing as mp
+
+        # spawn, not fork: a forked child of a process holding an OSMesa/llvmpipe context deadlocks
+        ctx = mp.get_context("spawn")
+        args = (sim_factory, episodes, shards, root, spec)
+        with ctx.Pool(min(int(workers), len(todo)), initializer=_worker_init, initargs=args) as pool:
+            for n in pool.imap_unordered(_worker_shard, todo):
+                bar.update(n)
+    elif todo:
+        sim = sim_factory()
+        for s in todo:
+            bar.update(_render_shard(sim, episodes, shards[s], dirs[s], spec, s, policy))
+        if hasattr(sim, "close"):
+            sim.close()
     bar.close()
-    if sim is not None and hasattr(sim, "close"):
-        sim.close()
     return dirs
 
 

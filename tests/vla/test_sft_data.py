@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -63,3 +64,15 @@ def test_cache_is_built_once_and_resumes_by_shard(episodes, tmp_path: Path) -> N
     (dirs[0] / "done").unlink()  # an interrupted build: shard 0 is redone, shard 1 is kept
     build_cache(episodes, _sim, tmp_path, spec, shard_episodes=1, progress=False)
     assert (dirs[1] / "frames.u8").stat().st_mtime_ns == stamp and (dirs[0] / "done").is_file()
+
+
+def test_forked_render_workers_write_the_same_cache(episodes, tmp_path: Path) -> None:
+    spec = {"image_size": 32, "frames": 8, "noise": [0.0, 0.5], "seed": 0, "max_steps": 60, "tag": "workers"}
+    sim = partial(DiscreteSim, DATA / "scenes", SimConfig(width=48, height=48, shortest_path_sensor=True))
+    one = build_cache(episodes, sim, tmp_path / "a", spec, shard_episodes=1, progress=False)
+    two = build_cache(episodes, sim, tmp_path / "b", spec, shard_episodes=1, progress=False, workers=2)
+    assert len(one) == len(two) == 4
+    for a, b in zip(one, two, strict=True):
+        assert (a / "frames.u8").read_bytes() == (b / "frames.u8").read_bytes()
+        sa, sb = np.load(a / "samples.npz"), np.load(b / "samples.npz")
+        assert all(np.array_equal(sa[k], sb[k]) for k in sa.files)

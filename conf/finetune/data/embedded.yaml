@@ -13,6 +13,7 @@ stop_duplicates: 2            # stop samples repeated (NaVILA: RxR stops 5x)
 max_steps: 500                # primitive steps per rollout (VLN-CE MAX_EPISODE_STEPS)
 cache_dir: ~/.cache/spikevla/vla_sft   # rendered frames + samples, keyed by everything above
 shard_episodes: 250           # rollouts per cache shard (an interrupted build resumes at the shard)
+render_workers: 2             # processes rendering shards (same cache for any count; not part of the cache key)
 sensor:                       # conf/benchmark/embedded.yaml task (VLN-CE R2R), rendered smaller:
   width: 96                   # 96 px resized to 64 differs from 224 px resized to 64 by 0.5/255 mean |dpx|
   height: 96                  # (docs/vla.md) at a quarter of the render time
