@@ -136,7 +136,9 @@ def _worker_init(factory: Callable, episodes: Sequence, shards: list, root: Path
 
 def _worker_shard(s: int) -> int:
     w = _WORKER
-    return _render_shard(w["sim"], w["episodes"], w["shards"][s], w["root"] / f"shard_{s:04d}", w["spec"], s, None)
+    return _render_shard(
+        w["sim"], w["episodes"], w["shards"][s], w["root"] / f"shard_{s:04d}", w["spec"], s, None
+    )
 
 
 def build_cache(
