@@ -1,4 +1,5 @@
-"""SR of two evaluations on the same episodes and McNemar's exact paired p-value (the instruction ablation).
+"""SR of two evaluations on the same episodes and McNemar's exact paired p-value (the instruction ablation),
+plus Wilcoxon signed-rank p-values of the per-episode nDTW and NE (behaviour changes without successes).
 
 python scripts/vla_paired_test.py outputs/eval_vla/episodes.jsonl outputs/eval_vla_shuffled/episodes.jsonl
 """
@@ -12,12 +13,17 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from spikevla_cli.errors import SpikevlaError  # noqa: E402
-from spikevla_cli.vla.stats import paired_sr_test, read_success  # noqa: E402
+from spikevla_cli.vla.stats import paired_metric_test, paired_sr_test, read_success  # noqa: E402
 
 if __name__ == "__main__":
     if len(sys.argv) != 3:
         sys.exit(__doc__)
     try:
-        print(json.dumps(paired_sr_test(read_success(sys.argv[1]), read_success(sys.argv[2]))))
+        a, b = sys.argv[1], sys.argv[2]
+        out = paired_sr_test(read_success(a), read_success(b))
+        for key in ("ndtw", "ne"):
+            m = paired_metric_test(read_success(a, key), read_success(b, key))
+            out.update({f"{key}_a": m["mean_a"], f"{key}_b": m["mean_b"], f"{key}_p_value": m["p_value"]})
+        print(json.dumps(out))
     except SpikevlaError as e:
         sys.exit(f"vla_paired_test: error: {e}")

@@ -30,3 +30,14 @@ def test_only_common_episodes_count_and_bad_files(tmp_path) -> None:
         read_success(p)
     with pytest.raises(SpikevlaError, match="share no episode"):
         paired_sr_test({"1": 1.0}, {"2": 1.0})
+
+
+def test_wilcoxon_on_a_continuous_metric_detects_a_consistent_shift() -> None:
+    from spikevla_cli.vla.stats import paired_metric_test
+
+    a = {str(i): 0.5 + 0.01 * i for i in range(20)}
+    b = {k: v - 0.1 for k, v in a.items()}  # every pair differs by the same sign
+    r = paired_metric_test(a, b)
+    assert r["episodes"] == 20 and abs(r["mean_a"] - r["mean_b"] - 0.1) < 1e-9
+    assert r["p_value"] < 1e-4  # exact two-sided signed-rank: 2 / 2**20
+    assert paired_metric_test(a, a)["p_value"] == 1.0
