@@ -33,20 +33,31 @@ system-deps:
 	bash scripts/install_system_deps.sh
 
 # The main job on the embedded default (<= 10 min on 2 CPU cores): Spike-V conversion -> VLN eval of the oracle and
-# the baselines on the embedded houses (discrete; legged with the shipped Spike-A walking) -> Go2 tracking of the
-# shipped ANN and Spike-A -> `spikevla report` of exactly these runs (tag demo:<DEMO_ID>), printed and left in DEMO_OUT.
-# The VLA and Spike-L rows join when those stages land; until then the report says they are missing.
+# the baselines on the embedded houses (discrete; legged with the shipped Spike-A walking) -> the shipped ANN VLA and
+# its shuffled-instruction twin on the same first DEMO_VLA_EPISODES episodes -> Go2 tracking of the shipped ANN and
+# Spike-A -> `spikevla report` of exactly these runs (tag demo:<DEMO_ID>), printed and left in DEMO_OUT.
 DEMO_ID := $(shell date +%Y%m%d-%H%M%S)
 DEMO_OUT ?= outputs/demo/report
 # legged VLN episodes (the Go2 walks each action at 50 Hz in MuJoCo)
 DEMO_LEGGED_EPISODES ?= 12
 # Go2 tracking episodes per checkpoint (16 = the full `eval go2`; each is 20 s of 50 Hz control + a standing reference)
 DEMO_GO2_EPISODES ?= 8
+# agent=vla episodes (the first N of val_unseen) and their step cap (VLN-CE's is 500; the report marks capped rows)
+DEMO_VLA_EPISODES ?= 8
+DEMO_VLA_MAX_STEPS ?= 100
 DEMO_TAG = ++tracking.tags.demo=$(DEMO_ID)
+DEMO_VLA = $(BIN)/spikevla eval embedded agent=vla eval.episodes=$(DEMO_VLA_EPISODES) \
+	benchmark.task.max_steps=$(DEMO_VLA_MAX_STEPS) eval.progress=false eval.video_episodes=0 $(DEMO_TAG)
 demo:
 	$(BIN)/spikevla convert $(DEMO_TAG)
-	$(BIN)/spikevla eval embedded experiment=paper_tables12_embedded eval.progress=false $(DEMO_TAG)
+	# blind baselines read no image: backend.render=false skips the RGB render of every step (same metrics)
+	$(BIN)/spikevla eval embedded experiment=paper_tables12_embedded backend.render=false eval.video_episodes=0 \
+		eval.progress=false $(DEMO_TAG)
 	$(BIN)/spikevla eval embedded experiment=paper_table3_legged hydra.sweeper.params.agent=oracle eval.episodes=$(DEMO_LEGGED_EPISODES) eval.progress=false $(DEMO_TAG)
+	$(DEMO_VLA)
+	$(DEMO_VLA) agent.instructions=shuffled
+	# SpikeVLA (Spike-V + Spike-L, T=16) on the same episodes: enabled when Spike-L is merged (agent.spiking=true)
+	# $(DEMO_VLA) agent.spiking=true "agent.modules=[vision,llm]" agent.timesteps=16
 	$(BIN)/spikevla eval go2 experiment=paper_table4 eval.episodes=$(DEMO_GO2_EPISODES) eval.video=false $(DEMO_TAG)
 	$(BIN)/spikevla report report.tag=demo:$(DEMO_ID) report.out=$(DEMO_OUT)
 

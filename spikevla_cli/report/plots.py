@@ -12,9 +12,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from spikevla_cli.report import tables_policy  # noqa: E402
+from spikevla_cli.report import tables_policy, vla_runs  # noqa: E402
 from spikevla_cli.report.model import Table, paper_values  # noqa: E402
-from spikevla_cli.report.runs import RunStore  # noqa: E402
+from spikevla_cli.report.runs import Run, RunStore  # noqa: E402
 
 Figure = tuple[str, str]  # (file name inside the report dir, caption)
 CURVES = {"train/mean_reward": "reward", "train/metrics/lin_vel_error": "lin. vel. error (m/s)",
@@ -77,40 +77,70 @@ def training_curves(store: RunStore, out: Path) -> list[Figure]:
     return figs
 
 
+VLA_MODULES = {
+    "vision": "energy/vision_j",
+    "projector": "energy/projector_j",
+    "language": "energy/language_j",
+}
+
+
+def vla_pair(store: RunStore) -> tuple[Run | None, Run | None]:
+    """(ANN VLA, full SpikeVLA) eval runs on the same episodes (benchmark, mode, split, count, step cap), newest
+    first; the SpikeVLA is None when no such run exists, both None without an ANN VLA run logging module energy."""
+    vla = [r for r in store.select(None, agent__name="vla") if r.stage.startswith("eval ")
+           and vla_runs.own_instructions(r) and r.metric(*VLA_MODULES.values()) is not None]  # fmt: skip
+    keys = ("benchmark.name", "backend.mode", "benchmark.split", "eval.episodes", "benchmark.task.max_steps")
+    anns = [r for r in vla if vla_runs.variant(r).ann]
+    snns = [r for r in vla if vla_runs.variant(r).full]
+    for ann in anns:
+        same = [s for s in snns if all(s.param(k) == ann.param(k) for k in keys)]
+        if same:
+            return ann, same[0]
+    return (anns[0] if anns else None), None
+
+
 def module_energy(store: RunStore, out: Path) -> list[Figure]:
-    """Energy of each module as an ANN and as an SNN, where runs measured both (log scale, own unit each)."""
-    bars: list[tuple[str, float, float, str]] = []  # (module, ann, snn, unit)
+    """Energy of each module as an ANN and as an SNN, where runs measured both (linear scale, own unit each).
+
+    Panels: Spike-V (convert: J/image), Spike-A (eval go2: µJ/control step), and the VLA's vision / projector /
+    language modules (eval embedded: J/episode, the ANN VLA beside the full SpikeVLA on the same episodes).
+    """
+    bars: list[
+        tuple[str, list[str], list[float], list[float | None], str]
+    ] = []  # (title, names, ann, snn, unit)
     conv = [
         r for r in store.select(tables_policy.CONVERT) if r.metric("energy_j") and r.metric("ann_energy_j")
     ]
     if conv:
-        bars.append(
-            ("vision (Spike-V)", conv[0].metric("ann_energy_j"), conv[0].metric("energy_j"), "J/image")
-        )
+        bars.append(("vision (Spike-V)", [""], [conv[0].metric("ann_energy_j")], [conv[0].metric("energy_j")],
+                     "J/image"))  # fmt: skip
     go2 = store.select(tables_policy.EVAL_GO2)
     ann = [r for r in go2 if r.tags.get("spikevla.policy") == "ann" and r.metric("energy_uj")]
     snn = [r for r in go2 if r.tags.get("spikevla.policy") == "spike_a" and r.metric("energy_uj")]
     if ann and snn:
-        bars.append(("action (Spike-A)", ann[0].metric("energy_uj"), snn[0].metric("energy_uj"), "µJ/step"))
-    vla = [r for r in store.runs if r.param("agent.name") == "vla" and r.metric("energy/language_j")]
-    ann_l = [r for r in vla if r.param("agent.spiking") in ("False", "false")]
-    snn_l = [r for r in vla if r.param("agent.spiking") in ("True", "true")]
-    if ann_l and snn_l:
-        bars.append(
-            (
-                "language (Spike-L)",
-                ann_l[0].metric("energy/language_j"),
-                snn_l[0].metric("energy/language_j"),
-                "J/episode",
-            )
-        )
+        bars.append(("action (Spike-A)", [""], [ann[0].metric("energy_uj")], [snn[0].metric("energy_uj")],
+                     "µJ/step"))  # fmt: skip
+    vann, vsnn = vla_pair(store)
+    if vann is not None:
+        names = [n for n, m in VLA_MODULES.items() if vann.metric(m) is not None]
+        bars.append(("VLA modules (eval embedded)", names, [vann.metric(VLA_MODULES[n]) for n in names],
+                     [vsnn.metric(VLA_MODULES[n]) if vsnn else None for n in names], "J/episode"))  # fmt: skip
     if not bars:
         return []
-    fig, axes = plt.subplots(1, len(bars), figsize=(3.2 * len(bars), 3.2), squeeze=False)
-    for ax, (name, a, s, unit) in zip(axes[0], bars, strict=True):
-        ax.bar(["ANN", "SNN"], [a, s], color=["tab:gray", "tab:orange"])
-        ax.set(title=name, ylabel=unit, ylim=(0, 1.15 * max(a, s)))  # linear: bar heights compare as ratios
-        ax.text(1, s, f"{s / a:.2f}x", ha="center", va="bottom", fontsize=8)
+    widths = [max(3.2, 1.6 * len(names) + 1.6) for _, names, *_ in bars]
+    fig, axes = plt.subplots(1, len(bars), figsize=(sum(widths), 3.4), squeeze=False,
+                             gridspec_kw={"width_ratios": widths})  # fmt: skip
+    for ax, (title, names, a, s, unit) in zip(axes[0], bars, strict=True):
+        x = range(len(names))
+        ax.bar([i - 0.2 for i in x], a, 0.4, color="tab:gray", label="ANN")
+        ax.bar([i + 0.2 for i in x], [v or 0.0 for v in s], 0.4, color="tab:orange", label="SNN")
+        for i, (av, sv) in enumerate(zip(a, s, strict=True)):
+            note = f"{sv / av:.2f}x" if sv is not None and av else "SNN: not run"
+            ax.text(i + 0.2, sv or 0.0, note, ha="center", va="bottom", fontsize=7)
+        top = max([*a, *(v for v in s if v is not None)])
+        ax.set(title=title, ylabel=unit, ylim=(0, 1.2 * top or 1.0))  # linear: bar heights compare as ratios
+        ax.set_xticks(list(x), names)
+        ax.legend(fontsize=7)
     return [
         (_save(fig, out, "energy_modules.png"), "Energy per module, ANN vs SNN (ratio above the SNN bar)")
     ]

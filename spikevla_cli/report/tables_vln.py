@@ -78,13 +78,27 @@ def latest_by_method(runs: list[Run]) -> dict[str, Run]:
     return out
 
 
-def _label(run: Run, method: str) -> str:
+def _label(run: Run, method: str, max_steps: int | None = None) -> str:
+    """``method (n=<episodes>)``; ``, <= k steps`` too when the run capped episodes below the table's longest."""
     n = run.metric("episodes")
-    return f"{method} (n={int(n)})" if n is not None else method
+    cap = run.param("benchmark.task.max_steps")
+    capped = cap is not None and max_steps is not None and int(float(cap)) < max_steps
+    extra = [f"n={int(n)}"] if n is not None else []
+    extra += [f"<= {int(float(cap))} steps"] if capped else []
+    return f"{method} ({', '.join(extra)})" if extra else method
 
 
-def vla_reason(store: RunStore, need: vla_runs.Variant | None, bench: Bench, bench_runs: list[Run]) -> str:
-    """Why a VLA row of ``bench`` is empty: the benchmark, the VLA, Spike-L, or just not run yet."""
+def _max_steps(runs: list[Run]) -> int | None:
+    caps = [int(float(c)) for r in runs if (c := r.param("benchmark.task.max_steps")) is not None]
+    return max(caps) if caps else None
+
+
+def vla_reason(store: RunStore, need: vla_runs.Variant | None, bench: Bench, bench_runs: list[Run],
+               command: str = "agent=vla ...") -> str:  # fmt: skip
+    """Why a VLA row of ``bench`` is empty: the benchmark, the VLA, Spike-L, the INT4 baselines, or not run yet.
+
+    ``command``: what to add to ``spikevla eval <benchmark>`` to run it (a preset, or the agent overrides).
+    """
     reasons = [] if bench_runs else [bench.needs]
     vla = [r for r in store.runs if vla_runs.is_vla(r)]
     if not vla and not store.select("finetune"):
@@ -93,9 +107,28 @@ def vla_reason(store: RunStore, need: vla_runs.Variant | None, bench: Bench, ben
         reasons.append("needs Spike-L")
     elif need is not None and need.vision and not any(vla_runs.variant(r).vision for r in vla):
         reasons.append("needs Spike-V in the VLA")
+    elif need is not None and need.quant and not any(vla_runs.variant(r).quant for r in vla):
+        reasons.append("needs the INT4 baselines (agent.quant)")
     if not reasons:
-        reasons.append(f"not run: `{bench.command} agent=vla ...`")
+        reasons.append(f"not run: `{bench.command.split(' experiment=')[0]} {command}`")
     return "; ".join(reasons)
+
+
+# tab:table1/2/3 rows for the VLA: the ANN, its shuffled-instruction ablation, the full SpikeVLA (each T found)
+_ANN = vla_runs.Variant(False, False, None, None)
+METHOD_VLA_ROWS = {
+    "VLA (ANN)": (_ANN, "agent=vla"),
+    "VLA (ANN, shuffled instructions)": (_ANN, "agent=vla agent.instructions=shuffled"),
+    "SpikeVLA": (vla_runs.Variant(True, True, None, None), "agent=vla agent.spiking=true"),
+}
+
+
+def _in_method_table(run: Run) -> bool:
+    """VLA runs in tab:table1/2/3: the ANN and the full SpikeVLA; the partial/quantized ones are tab:vlt/quant's."""
+    if not vla_runs.is_vla(run) or run.tags.get("spikevla.variant"):
+        return True
+    v = vla_runs.variant(run)
+    return v.ann or v.full
 
 
 def method_table(
@@ -106,24 +139,26 @@ def method_table(
     prows, source = paper_rows(paper_key)
     table = Table(key, f"tab:{paper_key}", title, "Method", cols, paper_rows=prows, paper_source=source)
     runs = vln_runs(store, bench)
-    found = latest_by_method(runs)
+    found = latest_by_method([r for r in runs if _in_method_table(r)])
+    cap = _max_steps(list(found.values()))
     for method in sorted(found, key=vla_runs.order):
         run = found[method]
         no_model = run.param("agent.name") in vla_runs.NO_MODEL
         cells = fill(run, cols, "n/a (no model)" if no_model else "not logged")
-        table.rows.append(Row(_label(run, method), cells, run.run_id))
-    expected = {"VLA (ANN)": vla_runs.Variant(False, False, None, None),
-                "SpikeVLA": vla_runs.Variant(True, True, None, None)}  # fmt: skip
-    for label, need in expected.items():
+        table.rows.append(Row(_label(run, method, cap), cells, run.run_id))
+        invalid = run.metric("invalid_actions")
+        if vla_runs.is_vla(run) and invalid is not None:
+            table.notes.append(f"{method}: {invalid:.2f} invalid actions per episode (unparseable answers).")
+    for label, (need, command) in METHOD_VLA_ROWS.items():
         if not any(m == label or m.startswith(label + " (") for m in found):
-            table.rows.append(Row(label, empty(cols, vla_reason(store, need, bench, runs))))
+            table.rows.append(Row(label, empty(cols, vla_reason(store, need, bench, runs, command))))
     if not runs:
         table.notes.append(f"No {bench.title} run in this store ({bench.needs}); run `{bench.command}`.")
     return table
 
 
-def _variant_rows(store: RunStore, wanted: dict[str, vla_runs.Variant | None], benches: list[tuple[Bench, list[str]]],
-                  key: str, paper_key: str, title: str, mem_gb: bool = False) -> Table:  # fmt: skip
+def _variant_rows(store: RunStore, wanted: dict[str, vla_runs.Variant], benches: list[tuple[Bench, list[str]]],
+                  key: str, paper_key: str, title: str, preset: str, mem_gb: bool = False) -> Table:  # fmt: skip
     """tab:vlt / tab:quant layout: fixed VLA variants as rows, one block of columns per benchmark."""
     prefix = len(benches) > 1
     cols: list[Col] = []
@@ -150,31 +185,41 @@ def _variant_rows(store: RunStore, wanted: dict[str, vla_runs.Variant | None], b
                 cells.update(fill(match[0], bcols))
                 first = first or match[0]
             else:
-                reason = vla_reason(store, need, bench, runs)
+                reason = vla_reason(store, need, bench, runs, f"experiment={preset}")
                 why = why or reason
                 cells.update(empty(bcols, reason))
         cells.update(fill(first, res) if first else empty(res, why))
-        table.rows.append(Row(label, cells, first.run_id if first else None))
+        if first is None:
+            table.rows.append(Row(label, cells))
+            continue
+        t = vla_runs.variant(first).timesteps
+        shown = (
+            f"{label} (T={t})" if t and need.timesteps is None else label
+        )  # a row open to any T says which
+        table.rows.append(Row(_label(first, shown), cells, first.run_id))
+    table.notes.append("Eng(J): energy per episode (mean over the run's episodes).")
     return table
 
 
-def _matches(v: vla_runs.Variant, need: vla_runs.Variant | None) -> bool:
-    if need is None:
-        return True
-    same = (v.vision, v.language, v.quantization) == (need.vision, need.language, need.quantization)
+def _matches(v: vla_runs.Variant, need: vla_runs.Variant) -> bool:
+    same = (v.vision, v.language, v.quant) == (need.vision, need.language, need.quant)
     return same and (need.timesteps is None or v.timesteps == need.timesteps)
 
 
 V = vla_runs.Variant
-VLT_ROWS = {
+VLT_ROWS = {  # tab:vlt's rows (w/o V at both T: the paper gives no T for it), then the INT4 ANN baselines
     "VLA (ANN)": V(False, False, None, None),
-    "SpikeVLA w/o V": V(False, True, None, None),
+    "SpikeVLA w/o V (T=8)": V(False, True, 8, None),
+    "SpikeVLA w/o V (T=16)": V(False, True, 16, None),
     "SpikeVLA w/o L (T=8)": V(True, False, 8, None),
     "SpikeVLA w/o L (T=16)": V(True, False, 16, None),
     "SpikeVLA (T=8)": V(True, True, 8, None),
     "SpikeVLA (T=16)": V(True, True, 16, None),
+    "VLA (INT4 RTN)": V(False, False, None, "int4_rtn"),
+    "VLA (INT4 GPTQ)": V(False, False, None, "int4_gptq"),
 }
-QUANT_ROWS = {"VLA (FP)": V(False, False, None, None), "VLA (INT4)": V(False, False, None, "int4"),
+QUANT_ROWS = {"VLA (FP)": V(False, False, None, None), "VLA (INT4 RTN)": V(False, False, None, "int4_rtn"),
+              "VLA (INT4 GPTQ)": V(False, False, None, "int4_gptq"),
               "SpikeVLA": V(True, True, None, None)}  # fmt: skip
 
 
@@ -189,9 +234,11 @@ def build(store: RunStore) -> list[Table]:
         method_table(store, "table1_r2r", "table1", "tab:table1: R2R-CE val-unseen", R2R, t1),
         method_table(store, "table2_rxr", "table2", "tab:table2: RxR-CE val-unseen", RXR, t2),
         _variant_rows(store, VLT_ROWS, [(EMBEDDED, t1 + ["ndtw"])], "vlt_embedded", "vlt",
-                      "tab:vlt layout on the embedded benchmark (spiking modules ablation)"),
-        _variant_rows(store, VLT_ROWS, [(R2R, t1), (RXR, t2)], "vlt", "vlt", "tab:vlt: R2R-CE and RxR-CE"),
+                      "tab:vlt layout on the embedded benchmark (spiking modules ablation)", "paper_modules"),
+        _variant_rows(store, VLT_ROWS, [(R2R, t1), (RXR, t2)], "vlt", "vlt", "tab:vlt: R2R-CE and RxR-CE",
+                      "paper_modules"),
         _variant_rows(store, QUANT_ROWS, [(EMBEDDED, t1)], "quant_embedded", "quant",
-                      "tab:quant layout on the embedded benchmark (vs a quantized VLA)", mem_gb=True),
-        _variant_rows(store, QUANT_ROWS, [(R2R, t1)], "quant", "quant", "tab:quant: R2R-CE", mem_gb=True),
+                      "tab:quant layout on the embedded benchmark (vs a quantized VLA)", "paper_quant", mem_gb=True),
+        _variant_rows(store, QUANT_ROWS, [(R2R, t1)], "quant", "quant", "tab:quant: R2R-CE", "paper_quant",
+                      mem_gb=True),
     ]  # fmt: skip

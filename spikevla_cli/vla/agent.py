@@ -30,13 +30,19 @@ class VLAAgent:
     name = "vla"
 
     def __init__(self, checkpoint: str, device: str = "cpu", spiking: bool = False, instructions: str = "own",
-                 split: str = "val_unseen", torch_threads: int | None = 1, e_mac_pj: float = 4.6):  # fmt: skip
+                 split: str = "val_unseen", torch_threads: int | None = 1, e_mac_pj: float = 4.6,
+                 modules: tuple[str, ...] = ("vision", "llm"), timesteps: int = 16,
+                 quant: str | None = None):  # fmt: skip
         from spikevla_cli.runtime import resolve_device
         from spikevla_cli.vla.model import NavilaVLA
 
         if spiking not in (False, None, "false", "off"):
             raise SpikevlaError(
                 "agent.spiking=true: the spiking LLM (Spike-L) is not available yet; use agent.spiking=false"
+            )
+        if quant is not None:  # contract key of the Spike-L branch (INT4 baselines); replaced at its merge
+            raise SpikevlaError(
+                f"agent.quant={quant}: the INT4 baselines are not available yet; use agent.quant=null"
             )
         if instructions not in ("own", "shuffled"):
             raise SpikevlaError(f"agent.instructions={instructions}: choose own or shuffled")

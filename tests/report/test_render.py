@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 from spikevla_cli.report.model import Col, Reason, Row, Table, paper_rows, paper_values
-from spikevla_cli.report.render import latex, markdown, number, tex_escape
+from spikevla_cli.report.render import latex, markdown, number, tex_document, tex_escape
+from tests.report.helpers import tex_problems
 
 COLS = [
     Col("sr", "SR ↑", r"SR $\uparrow$", ("sr",), 100.0, 2, "R2R"),
@@ -60,3 +61,14 @@ def test_paper_values_cite_their_table_and_match_the_paper() -> None:
     assert (
         "ace" not in {r.label: r for r in paper_rows("table1")[0]}["CMA"].cells
     )  # "-" in the paper stays empty
+
+
+def test_tex_check_accepts_the_rendered_table_and_catches_what_breaks_pdflatex() -> None:
+    doc = tex_document([latex(_table())], "a report")
+    assert tex_problems(doc) == []
+    assert any("unescaped special" in p for p in tex_problems(doc.replace(r"VLA\_tiny", "VLA_tiny")))
+    assert any("never closed" in p for p in tex_problems(doc.replace(r"\end{tabular}", "")))
+    assert any("non-ASCII" in p for p in tex_problems(doc.replace("a report", "a report ↓")))
+    assert any(
+        "cells in a 3-column" in p for p in tex_problems(doc.replace(r"12.50 & (a)", "12.50 & (a) & x"))
+    )

@@ -36,7 +36,13 @@ def test_vln_rows_in_paper_units_and_reasons_without_the_vla(mlflow_uri: str) ->
     assert oracle.cells["ne"] == 2.0 and oracle.cells["sr"] == pytest.approx(50.0)
     assert oracle.cells["spl"] == pytest.approx(25.0) and oracle.cells["os"] == pytest.approx(75.0)
     assert oracle.cells["energy_j"] == Reason("n/a (no model)")  # a baseline has no network to charge
-    assert [r.label.rsplit(" (n=", 1)[0] for r in tab.rows] == ["random", "oracle", "VLA (ANN)", "SpikeVLA"]
+    assert [r.label.rsplit(" (n=", 1)[0] for r in tab.rows] == [
+        "random",
+        "oracle",
+        "VLA (ANN)",
+        "VLA (ANN, shuffled instructions)",
+        "SpikeVLA",
+    ]
     assert _row(tab, "SpikeVLA").cells["sr"] == Reason("needs the VLA (finetune)")
     r2r = _row(t["table1_r2r"], "SpikeVLA").cells["sr"]
     assert r2r == Reason("needs MP3D + R2R-CE (habitat-sim); needs the VLA (finetune)")
@@ -46,42 +52,76 @@ def test_vln_rows_in_paper_units_and_reasons_without_the_vla(mlflow_uri: str) ->
     )
 
 
-def test_vla_runs_fill_table1_vlt_and_quant_by_variant(mlflow_uri: str) -> None:
+def _vla(spiking: bool, modules: str = "['vision', 'llm']", t: int = 16, quant: str = "None",
+         instructions: str = "own") -> dict:  # fmt: skip
+    """Params of an agent=vla eval run as the tracker logs the contract keys (step cap 100)."""
+    return vln_params("vla", **{"agent.spiking": str(spiking), "agent.modules": modules, "agent.timesteps": t,
+                                "agent.quant": quant, "agent.instructions": instructions,
+                                "benchmark.task.max_steps": 100})  # fmt: skip
+
+
+ENERGY = {"energy_j": 3.0, "energy/vision_j": 1.0, "energy/projector_j": 0.5, "energy/language_j": 1.5,
+          "mem_mb": 40.0, "invalid_actions": 0.25, "firing_rate/vision": 0.1, "firing_rate/language": 0.2}  # fmt: skip
+
+
+def test_ann_vla_alone_fills_its_rows_and_says_what_the_others_need(mlflow_uri: str) -> None:
     client = MlflowClient(mlflow_uri)
-    ann = {"agent.spiking": "False", "agent.timesteps": "16"}
-    log_run(client, VLN, "eval embedded", vln_params("vla", **ann), {**NAV, "energy_j": 3.0, "mem_mb": 40.0})
+    log_run(client, VLN, "eval embedded", vln_params("random", **{"benchmark.task.max_steps": 500}), NAV)
+    log_run(client, VLN, "eval embedded", _vla(False), {**NAV, **ENERGY})
     _, t = _tables(mlflow_uri)
-    assert _row(t["table1_embedded"], "VLA (ANN)").cells["energy_j"] == 3.0
-    assert _row(t["table1_embedded"], "SpikeVLA").cells["sr"] == Reason("needs Spike-L")
-    spiking = {
-        "agent.spiking.vision": "True",
-        "agent.spiking.language": "True",
-        "agent.spiking.timesteps": "16",
-    }
-    log_run(client, VLN, "eval embedded", vln_params("vla", **spiking), {**NAV, "sr": 0.4, "energy_j": 1.0})
-    log_run(
-        client, VLN, "eval embedded", vln_params("vla", **{"agent.quantization": "int4"}), {**NAV, "sr": 0.3}
-    )
-    shuffled = {
-        **ann,
-        "agent.instructions": "shuffled",
-    }  # the instruction ablation: its own row, never "VLA (ANN)"
-    log_run(client, VLN, "eval embedded", vln_params("vla", **shuffled), {**NAV, "sr": 0.05})
+    tab = t["table1_embedded"]
+    assert [r.label for r in tab.rows] == ["random (n=4)", "VLA (ANN) (n=4, <= 100 steps)",
+                                           "VLA (ANN, shuffled instructions)", "SpikeVLA"]  # fmt: skip
+    ann = _row(tab, "VLA (ANN)")
+    assert (ann.cells["energy_j"], ann.cells["mem_mb"], ann.cells["sr"]) == (3.0, 40.0, pytest.approx(50.0))
+    assert _row(tab, "VLA (ANN, shuffled").cells["sr"] == Reason(
+        "not run: `spikevla eval embedded agent=vla agent.instructions=shuffled`")  # fmt: skip
+    assert _row(tab, "SpikeVLA").cells["sr"] == Reason("needs Spike-L")
+    assert "VLA (ANN): 0.25 invalid actions per episode (unparseable answers)." in tab.notes
+    vlt, quant = t["vlt_embedded"], t["quant_embedded"]
+    assert _row(vlt, "SpikeVLA w/o L (T=8)").cells["sr"] == Reason("needs Spike-V in the VLA")
+    assert _row(vlt, "VLA (INT4 RTN)").cells["ndtw"] == Reason("needs the INT4 baselines (agent.quant)")
+    assert _row(quant, "VLA (FP)").cells["mem_gb"] == pytest.approx(40.0 / 1024)
+
+
+def test_contract_runs_fill_vlt_quant_and_table1_by_variant(mlflow_uri: str) -> None:
+    client = MlflowClient(mlflow_uri)
+    runs = [  # (params, SR): each variant its own SR, so a cell shows which run filled it
+        (_vla(False), 0.50), (_vla(False, instructions="shuffled"), 0.05), (_vla(True, "['llm']", 8), 0.41),
+        (_vla(True, "['vision']", 8), 0.42), (_vla(True, "['vision']", 16), 0.43), (_vla(True, t=8), 0.44),
+        (_vla(True, t=16), 0.45), (_vla(False, quant="int4_rtn"), 0.30), (_vla(False, quant="int4_gptq"), 0.35),
+    ]  # fmt: skip
+    for params, sr in runs:
+        log_run(client, VLN, "eval embedded", params, {**NAV, **ENERGY, "sr": sr})
     _, t = _tables(mlflow_uri)
     vlt = t["vlt_embedded"]
-    assert _row(vlt, "SpikeVLA (T=16)").cells["sr"] == pytest.approx(40.0)
-    assert _row(vlt, "VLA (ANN)").cells["energy_j"] == 3.0
+    got = {r.label: r.cells["sr"] for r in vlt.rows}
+    assert got == {
+        "VLA (ANN) (n=4)": pytest.approx(50.0), "SpikeVLA w/o V (T=8) (n=4)": pytest.approx(41.0),
+        "SpikeVLA w/o V (T=16)": Reason("not run: `spikevla eval embedded experiment=paper_modules`"),
+        "SpikeVLA w/o L (T=8) (n=4)": pytest.approx(42.0), "SpikeVLA w/o L (T=16) (n=4)": pytest.approx(43.0),
+        "SpikeVLA (T=8) (n=4)": pytest.approx(44.0), "SpikeVLA (T=16) (n=4)": pytest.approx(45.0),
+        "VLA (INT4 RTN) (n=4)": pytest.approx(30.0), "VLA (INT4 GPTQ) (n=4)": pytest.approx(35.0),
+    }  # fmt: skip
+    cols = [c.key for c in vlt.columns]
+    assert cols == ["ne", "os", "sr", "spl", "ndtw", "mem_mb", "energy_j", "ace"]
     assert (
-        _row(vlt, "SpikeVLA (T=8)").cells["sr"].text.startswith("not run: `spikevla eval embedded agent=vla")
+        _row(vlt, "SpikeVLA (T=16)").cells["energy_j"] == 3.0 and _row(vlt, "VLA (ANN)").cells["ndtw"] == 60.0
     )
-    assert _row(vlt, "SpikeVLA w/o V").cells["sr"].text.startswith("not run")
-    quant = t["quant_embedded"]
-    assert _row(quant, "VLA (INT4)").cells["sr"] == pytest.approx(30.0)
-    assert _row(quant, "VLA (FP)").cells["mem_gb"] == pytest.approx(40.0 / 1024)
-    assert _row(quant, "SpikeVLA").cells["sr"] == pytest.approx(40.0)  # any T when the row names none
-    labels = [r.label for r in t["table1_embedded"].rows]
-    assert "SpikeVLA (T=16) (n=4)" in labels and "VLA (ANN, shuffled instructions) (n=4)" in labels
-    assert _row(t["table1_embedded"], "VLA (ANN) (n=4)").cells["sr"] == pytest.approx(50.0)
+    quant = {r.label: r.cells["sr"] for r in t["quant_embedded"].rows}
+    assert quant == {
+        "VLA (FP) (n=4)": pytest.approx(50.0),
+        "VLA (INT4 RTN) (n=4)": pytest.approx(30.0),
+        "VLA (INT4 GPTQ) (n=4)": pytest.approx(35.0),
+        "SpikeVLA (T=16) (n=4)": pytest.approx(45.0),
+    }  # the latest full SpikeVLA, its T named
+    table1 = {r.label: r.cells["sr"] for r in t["table1_embedded"].rows}
+    assert table1 == {"VLA (ANN) (n=4)": pytest.approx(50.0),
+                      "VLA (ANN, shuffled instructions) (n=4)": pytest.approx(5.0),
+                      "SpikeVLA (T=16) (n=4)": pytest.approx(45.0),
+                      "SpikeVLA (T=8) (n=4)": pytest.approx(44.0)}  # no partial / INT4 rows: tab:vlt's  # fmt: skip
+    r2r = _row(t["vlt"], "SpikeVLA (T=8)").cells["r2r_sr"]
+    assert r2r == Reason("needs MP3D + R2R-CE (habitat-sim)")  # the store has VLA runs, none on R2R-CE
 
 
 def test_filters_by_tag_parent_status_and_experiment(mlflow_uri: str) -> None:

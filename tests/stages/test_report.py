@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 
 import pytest
@@ -10,7 +9,7 @@ from mlflow.tracking import MlflowClient
 
 from tests.conftest import run_cli
 from tests.report.conftest import _template_store, mlflow_uri  # noqa: F401 (fixtures: a migrated store per test)
-from tests.report.helpers import NAV, log_run, vln_params
+from tests.report.helpers import NAV, log_run, tex_problems, vln_params
 
 
 @pytest.fixture
@@ -23,6 +22,13 @@ def store(mlflow_uri: str) -> str:  # noqa: F811
     )
     log_run(
         client, "spikevla-eval-vln", "eval embedded", vln_params("random"), NAV, tags={"spikevla.demo": "d0"}
+    )
+    vla = vln_params("vla", **{"agent.spiking": "False", "agent.modules": "['vision', 'llm']", "agent.quant": "None",
+                                "agent.timesteps": 16, "benchmark.task.max_steps": 100})  # fmt: skip
+    energy = {"energy_j": 3.0, "energy/vision_j": 1.0, "energy/projector_j": 0.5, "energy/language_j": 1.5,
+              "mem_mb": 6.1, "invalid_actions": 0.5}  # fmt: skip
+    log_run(
+        client, "spikevla-eval-vln", "eval embedded", vla, {**NAV, **energy}, tags={"spikevla.demo": "d1"}
     )
     steps = {
         "mse": {2: 0.5, 4: 0.25},
@@ -48,21 +54,22 @@ def test_report_writes_md_tex_plots_and_is_a_run(store: str, tmp_path: Path, cap
     assert "random" not in printed.split("report:")[0]  # filtered out by the tag
     md = (out / "report.md").read_text()
     assert "| **oracle (n=4)** | 2.00 | 75.00 | 50.00 | 25.00 | (a) | (a) | (a) |" in md
-    assert "(a) n/a (no model)" in md and "**What is missing:** needs the VLA (finetune)" in md
+    assert "| **VLA (ANN) (n=4, <= 100 steps)** | 2.00 | 75.00 | 50.00 | 25.00 | 6.10 | 3.00 | (b) |" in md
+    assert (
+        "(a) n/a (no model)" in md and "(b) not logged" in md and "**What is missing:** needs Spike-L" in md
+    )
     assert "| *paper: NaVILA* | 5.28 | 61.50 | 53.90 | 49.30 | 16119.98 | 141.25 | 3930.21 |" in md
     assert "| **4** | 0.2500 | 0.2000 | 0.2500 | 2e-07 |" in md  # tab:ann2sn from the metric history
     tex = (out / "report.tex").read_text()
     assert tex.count(r"\begin{table}") == tex.count(r"\end{table}") == 16
-    for line in tex.splitlines():  # LaTeX specials in cells are escaped
-        if line.endswith(r"\\") and "&" in line and not line.startswith(r"\multicolumn"):
-            assert not re.search(r"(?<!\\)[_%#]", line.replace(r"\_", "")), line
+    assert tex_problems(tex) == []  # what would stop pdflatex (no TeX engine installs via pip here)
     assert (out / "mse_energy_vs_T.png").is_file() and (
         out / "energy_modules.png"
     ).is_file()  # vision ANN vs SNN
     client = MlflowClient(store)
     exp = client.get_experiment_by_name("spikevla-report")
     (run,) = client.search_runs([exp.experiment_id])
-    assert run.info.status == "FINISHED" and run.data.metrics["runs_read"] == 2
+    assert run.info.status == "FINISHED" and run.data.metrics["runs_read"] == 3
     names = {a.path for a in client.list_artifacts(run.info.run_id)}
     assert {"report.md", "report.tex", "plots"} <= names
 
