@@ -65,6 +65,17 @@ _TEX_ESCAPE = {
     "{": r"\{",
     "}": r"\}",
     "µ": r"\textmu ",
+    # non-ASCII text that reaches a cell or note: the LaTeX spelling (pdflatex has no glyph mapping for some)
+    "–": "--",
+    "—": "---",
+    "≤": r"$\le$",
+    "≥": r"$\ge$",
+    "×": r"$\times$",
+    "→": r"$\to$",
+    "↑": r"$\uparrow$",
+    "↓": r"$\downarrow$",
+    "≈": r"$\approx$",
+    "°": r"\textdegree{}",
 }
 
 

@@ -45,6 +45,7 @@ def test_latex_groups_escapes_and_separates_the_paper_block() -> None:
     ours, published = tex.split(r"\emph{paper (published)", 1)
     assert "NaVILA" not in ours and r"paper: NaVILA & 53.90 & 141.25 \\" in published
     assert tex_escape("a_b 50% #1 µJ") == r"a\_b 50\% \#1 \textmu J"
+    assert tex_escape("≤ 5 – 6 ↓") == r"$\le$ 5 -- 6 $\downarrow$"  # no non-ASCII reaches pdflatex
 
 
 def test_paper_values_cite_their_table_and_match_the_paper() -> None:
