@@ -9,6 +9,8 @@ from pydantic import AfterValidator, Field, field_validator, model_validator
 from spikevla_cli.schema.common import StageConfig
 from spikevla_cli.schema.fields import Bool, Fraction, KeyedError, Name, PosFloat, PosInt, Prob, Section, Text
 from spikevla_cli.schema.registry import register
+from spikevla_cli.schema.spiking import SpikeL
+from spikevla_cli.schema.vln import Agent
 
 
 class TowerConfig(Section):
@@ -99,3 +101,9 @@ class ConvertConfig(StageConfig):
     calibration: Calibration = None
     save_model: Bool = None
     progress: Bool = None
+    target: Literal["tower", "vla"] = None
+    holdout_episodes: PosInt = None
+    spike_l: SpikeL = None
+    agent: Agent = (
+        None  # target=vla: the VLA agent's keys (conf/agent/vla.yaml); T vs merge_window: vla/spiking.py
+    )

@@ -15,6 +15,7 @@ from spikevla_cli.schema.fields import (
     Bool,
     Float,
     Int,
+    KeyedError,
     Name,
     NonNegFloat,
     NonNegInt,
@@ -25,6 +26,7 @@ from spikevla_cli.schema.fields import (
     Text,
 )
 from spikevla_cli.schema.registry import register
+from spikevla_cli.schema.spiking import Quant, SpikeL, VlaCalibration, VlaModule
 
 
 class Rgb(Section):
@@ -113,6 +115,30 @@ class Agent(Section):
     probs: Annotated[list[Prob], Field(min_length=4, max_length=4), AfterValidator(_distribution)] = None
     forward_steps: PosInt = None
     seed: Int = None
+    # agent=vla (SpikeVLA: docs/spike_l.md)
+    spiking: Bool = None
+    modules: list[VlaModule] = None
+    timesteps: PosInt = None
+    spike_l: SpikeL = None
+    spike_v: dict = None  # Spike-V ConversionConfig overrides, checked by vla/spiking.py (names the key)
+    quant: Quant | None = None
+    calibration: VlaCalibration = None
+
+    @model_validator(mode="after")
+    def _spiking_rules(self) -> Agent:
+        if self.spiking and self.quant is not None:
+            raise KeyedError(
+                "quant",
+                "cannot be combined with agent.spiking=true (Spike-L quantises its own weights: "
+                "agent.spike_l.weight_bits); the INT4 baselines run with agent.spiking=false",
+            )
+        if self.spiking and self.modules is not None and not self.modules:
+            raise KeyedError("modules", "name at least one of vision, llm to spike")
+        mw = self.spike_l.merge_window if self.spike_l is not None else None
+        llm = self.modules is None or "llm" in self.modules
+        if self.spiking and llm and mw and self.timesteps and self.timesteps % mw:
+            raise KeyedError("timesteps", f"not divisible by agent.spike_l.merge_window={mw} (T' = T / L)")
+        return self
 
 
 class Metrics(Section):

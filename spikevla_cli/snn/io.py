@@ -31,8 +31,16 @@ WEIGHTS, META = "model.safetensors", "spikevla_snn.json"
 ARCHITECTURES: dict[str, str] = {
     f"transformers.models.{mod}.modeling_{mod}:{cls}": f"transformers:{cls}"
     for mod, cls in [("siglip", "SiglipVisionModel"), ("siglip2", "Siglip2VisionModel"), ("vit", "ViTModel"),
-                     ("bert", "BertModel"), ("clip", "CLIPVisionModel")]
+                     ("bert", "BertModel"), ("clip", "CLIPVisionModel"), ("llama", "LlamaForCausalLM"),
+                     ("qwen2", "Qwen2ForCausalLM"), ("mistral", "MistralForCausalLM")]
 }  # fmt: skip
+#: Spike-L unit classes a saved spiking LLM (:func:`save_spike_l`) may name; each SpikeLinear stands for a group
+#: of Linears reading one input, and a MemberLinear (its output slice) takes each original Linear's place.
+UNITS: dict[str, str] = {
+    "spikevla_cli.snn.spike_l.linear:SpikeLinear": "spikevla_cli.snn.spike_l.linear:SpikeLinear",
+    "spikevla_cli.snn.spike_l.linear:MemberLinear": "spikevla_cli.snn.spike_l.linear:MemberLinear",
+}
+SPIKE_L_WEIGHTS, SPIKE_L_META = "spike_l.safetensors", "spike_l.json"
 
 
 def _architecture(model: nn.Module) -> dict | None:
@@ -43,38 +51,35 @@ def _architecture(model: nn.Module) -> dict | None:
     return {"class": f"{cls.__module__}:{cls.__qualname__}", "config": config.to_dict()}
 
 
-def save(snn: SpikingModel, path: str | os.PathLike, ann: nn.Module | None = None) -> Path:
-    """Write ``snn`` to directory ``path`` atomically; ``ann`` (the unconverted model) names the architecture.
-
-    Returns the directory. Tensors shared between modules (a neuron serving q/k/v) are stored once.
-    """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    meta = {
-        "format": FORMAT_VERSION,
-        "conversion": snn.config.to_dict(),
-        "main_input_name": snn.main_input_name,
-        "architecture": _architecture(ann if ann is not None else snn.model),
-    }
+def _unique_tensors(state: dict[str, torch.Tensor]) -> tuple[dict[str, torch.Tensor], dict[str, str]]:
+    """State dict with tensors shared between modules stored once: (tensors, {alias: stored name})."""
     tensors: dict[str, torch.Tensor] = {}
     seen: dict[tuple, str] = {}
     aliases: dict[str, str] = {}
-    for name, t in snn.model.state_dict().items():
+    for name, t in state.items():
         key = (t.data_ptr(), t.dtype, tuple(t.shape), tuple(t.stride()))
         if t.numel() and key in seen:
             aliases[name] = seen[key]
             continue
         seen[key] = name
         tensors[name] = t.detach().contiguous().cpu()
-    meta["aliases"] = aliases
+    return tensors, aliases
+
+
+def _write_atomic(path: Path, files: dict[str, object]) -> Path:
+    """Write ``{file name: tensors dict | JSON-able}`` into directory ``path`` atomically (temporary sibling)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{path.name}.", dir=path.parent))
     try:
-        save_file(tensors, str(tmp / WEIGHTS), metadata={"format": "spikevla_snn"})
-        (tmp / META).write_text(json.dumps(meta, indent=1, default=str))
+        for name, data in files.items():
+            if name.endswith(".safetensors"):
+                save_file(data, str(tmp / name), metadata={"format": "spikevla_snn"})
+            else:
+                (tmp / name).write_text(json.dumps(data, indent=1, default=str))
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o777 & ~umask)  # mkdtemp makes it 0700; the saved model should read like any output
-        for f in (WEIGHTS, META):
+        for f in files:
             os.chmod(tmp / f, 0o666 & ~umask)
         old = None
         if path.exists():
@@ -89,7 +94,22 @@ def save(snn: SpikingModel, path: str | os.PathLike, ann: nn.Module | None = Non
     return path
 
 
-def _build_architecture(arch: dict, where: str) -> nn.Module:
+def save(snn: SpikingModel, path: str | os.PathLike, ann: nn.Module | None = None) -> Path:
+    """Write ``snn`` to directory ``path`` atomically; ``ann`` (the unconverted model) names the architecture.
+
+    Returns the directory. Tensors shared between modules (a neuron serving q/k/v) are stored once.
+    """
+    meta = {
+        "format": FORMAT_VERSION,
+        "conversion": snn.config.to_dict(),
+        "main_input_name": snn.main_input_name,
+        "architecture": _architecture(ann if ann is not None else snn.model),
+    }
+    tensors, meta["aliases"] = _unique_tensors(snn.model.state_dict())
+    return _write_atomic(Path(path), {WEIGHTS: tensors, META: meta})
+
+
+def _build_architecture(arch: dict, where: str, attn: str = "eager") -> nn.Module:
     name = arch.get("class") if isinstance(arch, dict) else None
     target = ARCHITECTURES.get(name) if isinstance(name, str) else None
     if target is None:
@@ -98,7 +118,7 @@ def _build_architecture(arch: dict, where: str) -> nn.Module:
     cls = getattr(importlib.import_module(mod_name), cls_name)
     try:
         config = cls.config_class.from_dict(dict(arch.get("config") or {}))
-        config._attn_implementation = "eager"
+        config._attn_implementation = attn
         return cls(config)
     except Exception as exc:  # a corrupt config dict: wrong types, impossible sizes
         raise SpikevlaError(
@@ -151,3 +171,84 @@ def load(
             f"snn.path={path}: tensors do not match the architecture ({missing[:3]} {unexpected[:3]})"
         )
     return snn.to(device)
+
+
+def _unit_class(name: str, where: str) -> type:
+    target = UNITS.get(name)
+    if target is None:
+        raise SpikevlaError(f"{where}: unit class {name!r} is not an allowed Spike-L unit ({SPIKE_L_META})")
+    mod_name, _, cls_name = target.partition(":")
+    return getattr(importlib.import_module(mod_name), cls_name)
+
+
+def save_spike_l(llm: nn.Module, path: str | os.PathLike) -> Path:
+    """Write a Spike-L LLM (``convert_llm``'s result) to directory ``path`` atomically.
+
+    ``spike_l.json``: the Spike-L config, the LLM architecture (allow-listed HF class + config) and one entry per
+    SpikeLinear (block path, member slices, T', L, alpha, beta); ``spike_l.safetensors``: every tensor of the
+    model once (the units' weights, biases and salient masks included).
+    """
+    from spikevla_cli.snn.spike_l.linear import SpikeLinear
+
+    cfg = getattr(llm, "spike_l_config", None)
+    if cfg is None:
+        raise SpikevlaError("save_spike_l: the model is not a Spike-L conversion (no spike_l_config)")
+    units, seen = [], set()
+    for name, m in llm.named_modules():
+        if isinstance(m, SpikeLinear) and id(m) not in seen:
+            seen.add(id(m))
+            first = name.rsplit(".group", 1)[0]  # path of the first member standing in the block
+            block = first[: len(first) - len(m.members[0][0])].rstrip(".")
+            units.append({"class": f"{SpikeLinear.__module__}:SpikeLinear", "block": block,
+                          "members": [list(x) for x in m.members], "merged_steps": m.merged_steps,
+                          "merge_window": m.merge_window, "alpha": m.alpha, "beta": m.beta,
+                          "bias": m.bias is not None, "state": f"{first}.group"})  # fmt: skip
+    tensors, aliases = _unique_tensors(llm.state_dict())
+    meta = {"format": FORMAT_VERSION, "spike_l": cfg.to_dict(), "architecture": _architecture(llm),
+            "units": units, "aliases": aliases}  # fmt: skip
+    return _write_atomic(Path(path), {SPIKE_L_WEIGHTS: tensors, SPIKE_L_META: meta})
+
+
+def load_spike_l(path: str | os.PathLike, model: nn.Module | None = None) -> nn.Module:
+    """Load a Spike-L LLM saved by :func:`save_spike_l` into ``model`` (an unconverted skeleton of the same
+    architecture, converted in place) or, without one, into the allow-listed architecture the JSON names."""
+    from spikevla_cli.snn.spike_l.config import SpikeLConfig
+    from spikevla_cli.snn.spike_l.convert import attach
+
+    path = Path(path)
+    where = f"spike_l.path={path}"
+    if not (path / SPIKE_L_WEIGHTS).is_file() or not (path / SPIKE_L_META).is_file():
+        raise SpikevlaError(
+            f"{where}: not a saved Spike-L model ({SPIKE_L_WEIGHTS} + {SPIKE_L_META} expected)"
+        )
+    try:
+        meta = json.loads((path / SPIKE_L_META).read_text())
+        cfg = SpikeLConfig.from_mapping(meta["spike_l"])
+        units = list(meta["units"])
+    except (ValueError, KeyError, TypeError, UnicodeDecodeError) as exc:
+        raise SpikevlaError(f"{where}: {SPIKE_L_META} is malformed ({type(exc).__name__})") from None
+    if model is None:
+        model = _build_architecture(meta.get("architecture") or {}, where, attn="sdpa")
+    tensors = load_file(str(path / SPIKE_L_WEIGHTS))
+    for name, target in meta.get("aliases", {}).items():
+        tensors[name] = tensors[target]
+    member_cls = _unit_class("spikevla_cli.snn.spike_l.linear:MemberLinear", where)
+    for u in units:
+        cls = _unit_class(str(u.get("class")), where)
+        try:
+            w, st = tensors[f"{u['state']}.weight"], u["state"]
+            unit = cls(w, tensors[f"{st}.bias"] if u["bias"] else None, tensors[f"{st}.salient"],
+                       tuple((str(n), int(a), int(b)) for n, a, b in u["members"]), int(u["merged_steps"]),
+                       int(u["merge_window"]), float(u["alpha"]), float(u["beta"]))  # fmt: skip
+            block = model.get_submodule(u["block"])
+        except (KeyError, AttributeError, TypeError, ValueError) as exc:
+            raise SpikevlaError(f"{where}: unit {u.get('state')} does not match the model ({exc})") from None
+        for n, a, b in unit.members:
+            parent, _, leaf = n.rpartition(".")
+            setattr(block.get_submodule(parent) if parent else block, leaf, member_cls(unit, a, b))
+    missing, unexpected = model.load_state_dict(tensors, strict=False)
+    if missing or unexpected:
+        raise SpikevlaError(
+            f"{where}: tensors do not match the architecture ({missing[:3]} {unexpected[:3]})"
+        )
+    return attach(model.eval(), cfg)

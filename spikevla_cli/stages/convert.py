@@ -1,5 +1,9 @@
 """``spikevla convert``: convert the vision tower to Spike-V, measure feature error, firing rates, energy vs T.
 
+``target=vla``: SpikeVLA from a fine-tuned VLA (``agent.checkpoint``): Spike-V on its tower, Spike-L on its LLM
+(``agent.modules``, ``agent.timesteps``, ``spike_l.*`` / ``agent.spike_l.*``), calibrated on train episodes,
+compared with the ANN on held-out train prompts and saved as artifact ``spike_vla`` (:func:`run_vla`).
+
 Life cycle: build the tower and the disjoint calibration/evaluation images -> calibrate thresholds and convert
 (snn/converter.py) -> run the ANN and ONE causal spiking run at T_max = max(snn.timesteps) per evaluation batch
 (decoded outputs and per-step SOPs for every T <= T_max come out of it) -> log per-T metrics (step=T), the
@@ -88,8 +92,56 @@ class _DeviceBatches(Sequence):
         return {k: v.to(self.device) for k, v in self.batches[i].items()}
 
 
+TARGETS = ("tower", "vla")
+
+
+def run_vla(cfg: DictConfig, tracker) -> dict[str, float]:
+    """``target=vla``: convert, compare with the ANN on ``agent.calibration.holdout_episodes``, save, reload."""
+    import copy
+
+    from spikevla_cli.vla import spiking as sp
+    from spikevla_cli.vla.compare import compare, first_logits
+    from spikevla_cli.vla.model import NavilaVLA
+    from spikevla_cli.vln.benchmark import resolve_path
+
+    a = cfg.agent
+    plain = OmegaConf.to_container(a, resolve=True)
+    s = sp.settings(True, plain["modules"], plain["timesteps"], plain.get("spike_l"), plain.get("spike_v"),
+                    plain.get("quant"), plain.get("calibration"),
+                    base_spike_l=OmegaConf.to_container(cfg.spike_l, resolve=True), spike_l_key="spike_l")  # fmt: skip
+    path = resolve_path(str(a.checkpoint))
+    if not path.is_dir():
+        raise SpikevlaError(f"agent.checkpoint={a.checkpoint}: no such directory")
+    torch.set_num_threads(int(a.get("torch_threads") or torch.get_num_threads()))
+    ann = NavilaVLA.from_pretrained(path, device=resolve_device(cfg.device))
+    holdout = int(cfg.get("holdout_episodes", 2))
+    samples = sp.calibration_samples(ann, s.calibration, str(a.split), extra=holdout)
+    n_cal = int(s.calibration.get("episodes", 8))
+    cal, held = [x for x in samples if x["episode"] < n_cal], [x for x in samples if x["episode"] >= n_cal]
+    t0 = time.perf_counter()
+    vla = sp.convert_vla(copy.deepcopy(ann), s, cal)
+    metrics = {"calibration_s": time.perf_counter() - t0, "calibration_prompts": float(len(cal))}
+    out = sp.save_converted(vla, s, path, Path(tracker.output_dir) / "spike_vla")
+    again = sp.load_converted(out, ann.device)
+    probe = (held or cal)[0]
+    metrics["reload_max_abs_diff"] = float(
+        (first_logits(vla, probe) - first_logits(again, probe)).abs().max()
+    )
+    metrics.update(compare(ann, vla, held or cal, float(a.e_mac_pj), float(a.e_ac_pj)))
+    tracker.log_metrics(metrics)
+    tracker.log_artifact(out, "spike_vla")
+    print(f"SpikeVLA ({'+'.join(s.modules)}, T={s.timesteps}) saved to {out}: " + ", ".join(
+        f"{k}={v:.4g}" for k, v in metrics.items()))  # fmt: skip
+    return metrics
+
+
 def run(cfg: DictConfig, tracker) -> dict[str, float]:
     """Convert, evaluate every T in ``snn.timesteps``, log metrics and artifacts; returns headline metrics."""
+    target = str(cfg.get("target", "tower"))
+    if target not in TARGETS:
+        raise SpikevlaError(f"target={target}: expected one of {', '.join(TARGETS)}")
+    if target == "vla":
+        return run_vla(cfg, tracker)
     steps = timesteps_of(cfg)
     conv_cfg = conversion_config(cfg, steps)
     keep_freed_memory()  # CPU: reuse freed activation blocks instead of page-faulting new ones

@@ -5,8 +5,9 @@ VLA is queried with NaVILA's layout (7 linspace-sampled history frames + the cur
 frame tokens come from a per-episode cache, so each frame goes through the vision tower at most once
 (``vision_calls_per_step <= 1``). The answer is parsed into a :class:`~spikevla_cli.vla.actions.NavAction`
 whose primitives are queued and drained without re-querying (NaVILA's evaluator). Unparseable answers take
-the parser's deterministic fallback and are counted in ``invalid_actions``. Energy per episode: dense MACs of
-every vision call (``torch`` FlopCounter, measured once) and LLM call (:func:`llm_macs`) x E_MAC (ANN).
+the parser's deterministic fallback and are counted in ``invalid_actions``. ``agent.spiking=true`` evaluates
+SpikeVLA (Spike-V tower and/or Spike-L LLM, ``agent.modules``), ``agent.quant`` the INT4 baselines
+(vla/spiking.py). Energy per episode by module, ANN and spiking alike: vla/meter.py.
 """
 
 from __future__ import annotations
@@ -30,14 +31,14 @@ class VLAAgent:
     name = "vla"
 
     def __init__(self, checkpoint: str, device: str = "cpu", spiking: bool = False, instructions: str = "own",
-                 split: str = "val_unseen", torch_threads: int | None = 1, e_mac_pj: float = 4.6):  # fmt: skip
+                 split: str = "val_unseen", torch_threads: int | None = 1, e_mac_pj: float = 4.6,
+                 e_ac_pj: float = 0.9, modules=("vision", "llm"), timesteps: int = 16, spike_l=None, spike_v=None,
+                 quant: str | None = None, calibration=None, cache_dir: str | None = None):  # fmt: skip
         from spikevla_cli.runtime import resolve_device
-        from spikevla_cli.vla.model import NavilaVLA
+        from spikevla_cli.vla import spiking as sp
+        from spikevla_cli.vla.meter import VLAMeter
 
-        if spiking not in (False, None, "false", "off"):
-            raise SpikevlaError(
-                "agent.spiking=true: the spiking LLM (Spike-L) is not available yet; use agent.spiking=false"
-            )
+        settings = sp.settings(spiking, modules, timesteps, spike_l, spike_v, quant, calibration)
         if instructions not in ("own", "shuffled"):
             raise SpikevlaError(f"agent.instructions={instructions}: choose own or shuffled")
         if not checkpoint:
@@ -49,11 +50,15 @@ class VLAAgent:
         path = resolve_path(str(checkpoint))
         if not Path(path).is_dir():
             raise SpikevlaError(f"agent.checkpoint={checkpoint}: no such directory")
-        self.vla = NavilaVLA.from_pretrained(path, device=resolve_device(device))
+        if (Path(path) / sp.META).is_file():  # a `spikevla convert target=vla` output: load it as converted
+            self.vla = sp.load_converted(path, resolve_device(device))
+        else:  # the ANN, its INT4 baseline, or SpikeVLA converted at start-up (or loaded from the cache)
+            self.vla = sp.prepare(Path(path), settings, resolve_device(device), cache_dir, split)
+        self.settings = settings
         self.meta, self.mode, self.split = self.vla.meta, instructions, str(split)
-        self.e_mac = float(e_mac_pj) * 1e-12
+        self.meter = VLAMeter(self.vla, e_mac_pj, e_ac_pj)
+        self.mem_mb = self.meter.mem_mb()
         self._swap: dict[str, str] = {}
-        self._vision_macs: int | None = None
         self._black = None
         self.totals = {"vision_calls": 0, "steps": 0, "queries": 0}
 
@@ -82,7 +87,8 @@ class VLAAgent:
         self.frames: list[torch.Tensor] = []
         self.tokens: dict[int, torch.Tensor] = {}
         self.queue: list[int] = []
-        self.stats = {"invalid_actions": 0, "vision_calls": 0, "steps": 0, "queries": 0, "macs": 0}
+        self.stats = {"invalid_actions": 0, "vision_calls": 0, "steps": 0, "queries": 0}
+        self.meter.reset()
         self.last_text = ""
 
     def act(self, observations: dict) -> int:
@@ -103,17 +109,15 @@ class VLAAgent:
         todo = sorted({i for i in idx if i >= 0 and i not in self.tokens})
         with torch.no_grad():
             if todo:  # one tower call for the frames never seen (in closed loop: only the current one)
-                out = self.vla.encode_frames(torch.stack([self.frames[i] for i in todo]))
+                out = self.meter.encode(torch.stack([self.frames[i] for i in todo]))
                 self.tokens.update(zip(todo, out, strict=True))
                 self.stats["vision_calls"] += len(todo)
-                self.stats["macs"] += len(todo) * self._frame_macs()
             if any(i < 0 for i in idx) and self._black is None:
                 s = self.meta.image_size
                 self._black = self.vla.encode_frames(torch.zeros(1, s, s, 3, dtype=torch.uint8))[0]
             visual = torch.stack([self.tokens[i] if i >= 0 else self._black for i in idx])
-        text = self.vla.answer(self.ids, visual)
+        text = self.meter.answer(self.ids, visual)
         self.stats["queries"] += 1
-        self.stats["macs"] += self._answer_macs(visual, len(self.vla.tokenizer(text)["input_ids"]) + 1)
         action = parse_action(text)
         self.last_text = text
         if not action.valid:
@@ -121,31 +125,21 @@ class VLAAgent:
         return action
 
     # ---- energy -----------------------------------------------------------------------------------------
-    def _frame_macs(self) -> int:
-        if self._vision_macs is None:
-            from spikevla_cli.energy import dense_macs
-
-            s = self.meta.image_size
-            self._vision_macs = dense_macs(self.vla.encode_frames, torch.zeros(1, s, s, 3, dtype=torch.uint8))
-        return self._vision_macs
-
-    def _answer_macs(self, visual: torch.Tensor, new_tokens: int) -> int:
-        """LLM MACs of one answer: the prefill plus each decoded token (see :func:`llm_macs`)."""
-        n = len(self.vla.expand(self.ids))
-        total = llm_macs(self.vla.llm, n)
-        for k in range(1, max(1, new_tokens)):  # the first answer token comes from the prefill
-            total += llm_macs(self.vla.llm, 1, past=n + k - 1)
-        return total
-
     def episode_energy_j(self) -> float:
-        return self.stats["macs"] * self.e_mac
+        """Inference energy of the episode so far (vision + projector + language; see vla/meter.py)."""
+        return self.meter.energy()["energy_j"]
 
     def episode_stats(self) -> dict:
-        """Per-episode record fields: ``invalid_actions``, ``vision_calls_per_step``, ``vla_queries``."""
+        """Per-episode record fields: ``invalid_actions``, ``vision_calls_per_step``, ``vla_queries``,
+        ``energy/{vision,projector,language}_j``, ``firing_rate/{vision,language}`` (spiking modules) and
+        ``mem_mb`` (the model as evaluated)."""
         steps = max(1, self.stats["steps"])
+        e = self.meter.energy()
         return {"invalid_actions": float(self.stats["invalid_actions"]),
                 "vision_calls_per_step": self.stats["vision_calls"] / steps,
-                "vla_queries": float(self.stats["queries"])}  # fmt: skip
+                "vla_queries": float(self.stats["queries"]),
+                **{k: v for k, v in e.items() if k != "energy_j"}, **self.meter.rates(),
+                "mem_mb": self.mem_mb}  # fmt: skip
 
 
 def llm_macs(llm, tokens: int, past: int = 0) -> int:

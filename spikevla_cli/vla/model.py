@@ -196,7 +196,9 @@ class NavilaVLA(nn.Module):
         emb = self.embed(x, visual)
         # transformers >= 5.2 names the KV cache `cache` (before: `past_key_values`)
         key = "cache" if "cache" in inspect.signature(self.llm.forward).parameters else "past_key_values"
-        out = self.llm(inputs_embeds=emb, use_cache=True, logits_to_keep=1)
+        # a Spike-L LLM takes the visual-token mask (each token's salient channel set); decoded tokens are text
+        extra = {"modality_mask": x == IMAGE_ID} if hasattr(self.llm, "spike_l_config") else {}
+        out = self.llm(inputs_embeds=emb, use_cache=True, logits_to_keep=1, **extra)
         eos, new = self.tokenizer.eos_token_id, []
         for _ in range(self.meta.max_new_tokens):
             nxt = int(out.logits[0, -1].argmax())

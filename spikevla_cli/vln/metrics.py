@@ -169,6 +169,18 @@ LEGGED_KEYS = {
     "ang_vel_error": "ang_vel_error",
     "invalid_actions": "invalid_actions",  # agent=vla: unparseable answers per episode
     "vision_calls_per_step": "vision_calls_per_step",
+    # agent=vla energy by module, firing rates of its spiking modules, memory of the model as evaluated
+    **{
+        k: k
+        for k in (
+            "energy/vision_j",
+            "energy/projector_j",
+            "energy/language_j",
+            "firing_rate/vision",
+            "firing_rate/language",
+            "mem_mb",
+        )
+    },  # fmt: skip
 }
 
 

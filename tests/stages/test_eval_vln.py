@@ -125,3 +125,31 @@ def test_bad_backend_and_metric_keys_name_themselves() -> None:
 
     with pytest.raises(SpikevlaError, match="metrics.dtw=approx"):
         EpisodeMeasures(lambda p: 0.0, None, **metrics_kwargs(cfg))
+
+
+def test_eval_spiking_vla_cli_smoke_logs_energy_by_module(
+    cli_overrides, tmp_path: Path, mlflow_uri: str
+) -> None:
+    """`spikevla eval embedded agent=vla agent.spiking=true` on the shipped VLA: converted at start-up from
+    train-episode prompts, one episode of 10 steps, energy by module and firing rates in records and MLflow."""
+    args = ["eval", "embedded", "agent=vla", "agent.spiking=true", "eval.episodes=1", "benchmark.task.max_steps=10",
+            "agent.calibration.episodes=1", "agent.calibration.samples_per_episode=2", "eval.progress=false",
+            "eval.video_episodes=0", "eval.plot_episodes=0", f"agent.cache_dir={tmp_path / 'cache'}",
+            *cli_overrides]  # fmt: skip
+    assert run_cli(args) == 0
+    (rec,) = [json.loads(x) for x in (tmp_path / "run" / "episodes.jsonl").read_text().splitlines()]
+    parts = rec["energy/vision_j"] + rec["energy/projector_j"] + rec["energy/language_j"]
+    assert parts > 0 and rec["energy_j"] == pytest.approx(parts)
+    assert rec["firing_rate/vision"] > 0 and 0 < rec["firing_rate/language"] <= 1 and rec["mem_mb"] > 0
+    metrics, _ = _metrics(mlflow_uri)
+    assert {"energy_j", "energy/language_j", "firing_rate/language", "mem_mb"} <= set(metrics)
+    assert len(list((tmp_path / "cache").iterdir())) == 1  # the conversion was cached
+
+
+def test_eval_vla_bad_spiking_keys_are_one_line_exit_2(cli_overrides, capsys) -> None:
+    for override, message in [("agent.quant=int5", "agent.quant=int5: expected int4_rtn or int4_gptq"),
+                              ("agent.modules=[tower]", "agent.modules=[tower]: expected vision or llm")]:  # fmt: skip
+        assert run_cli(["eval", "embedded", "agent=vla", "agent.spiking=true", override, *cli_overrides]) == 2
+        err = capsys.readouterr().err
+        lines = [x for x in err.splitlines() if "error:" in x]
+        assert len(lines) == 1 and message in lines[0] and "Traceback" not in err

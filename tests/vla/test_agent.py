@@ -43,6 +43,9 @@ def test_closed_loop_encodes_each_frame_once_and_drains_the_queue(tiny_ckpt, mon
     assert agent.stats["vision_calls"] == len(agent.tokens) == 6
     assert st["vision_calls_per_step"] == pytest.approx(6 / 7)
     assert agent.episode_energy_j() > 0
+    assert (
+        st["energy/vision_j"] > 0 and st["energy/projector_j"] > 0 and st["energy/language_j"] == 0.0
+    )  # stub answers
 
 
 def test_real_decoding_always_yields_an_action(tiny_ckpt) -> None:
@@ -67,8 +70,8 @@ def test_shuffled_instructions_use_another_episodes_text(tiny_ckpt, tmp_path) ->
 
 
 def test_bad_agent_configs(tiny_ckpt, tmp_path) -> None:
-    with pytest.raises(SpikevlaError, match="agent.spiking=true: .*not available yet"):
-        VLAAgent(str(tiny_ckpt), spiking=True)
+    with pytest.raises(SpikevlaError, match="agent.quant=int5: expected one of"):
+        VLAAgent(str(tiny_ckpt), quant="int5")
     with pytest.raises(SpikevlaError, match="agent.checkpoint=.*no such directory"):
         VLAAgent(str(tmp_path / "missing"))
     with pytest.raises(SpikevlaError, match="missing vla.json"):

@@ -8,13 +8,15 @@ rec.layer_stats(), rec.block_stats()
 """
 
 from spikevla_cli.snn.spike_l.config import SpikeLConfig
-from spikevla_cli.snn.spike_l.convert import convert_llm, find_blocks
+from spikevla_cli.snn.spike_l.convert import attach, convert_llm, find_blocks
 from spikevla_cli.snn.spike_l.modality import use_modality
-from spikevla_cli.snn.spike_l.stats import ann_layer_stats, energy, memory_mb, recording
+from spikevla_cli.snn.spike_l.stats import ann_layer_stats, counting, energy, memory_mb, recording
 
 __all__ = [
     "SpikeLConfig",
     "ann_layer_stats",
+    "attach",
+    "counting",
     "convert_llm",
     "energy",
     "find_blocks",

@@ -277,6 +277,12 @@ def convert_llm(
     for block in blocks:
         _convert_block(block, inputs, cfg)
         advance(inputs, _run_block(block, inputs))
+    return attach(net, cfg)
+
+
+def attach(net: nn.Module, cfg: SpikeLConfig) -> nn.Module:
+    """Give a model whose blocks hold SpikeLinear units (converted or loaded) the ``modality_mask`` keyword
+    (popped before the HF forward, published for the units) and ``net.spike_l_config``; returns ``net``."""
     net.register_forward_pre_hook(_pop_modality, with_kwargs=True)
     net.register_forward_hook(_end_modality, with_kwargs=True, always_call=True)
     net.spike_l_config = cfg

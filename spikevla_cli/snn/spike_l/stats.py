@@ -116,6 +116,17 @@ class Recording:
             out.append(LayerStat(kind, "dense", macs / n, 0.0, 1))
         return out
 
+    def totals(self) -> dict[str, float]:
+        """Totals over every forward recorded (not per sequence): ``sops`` of the spiking units, ``macs`` of the
+        dense ops (incl. the units' rescale/zero-point MACs), ``events`` and ``slots`` (firing rate = ratio)."""
+        units = [u.stats for _, u in self.units]
+        return {
+            "sops": float(sum(st["sops"] for st in units)),
+            "macs": float(sum(self.dense.macs.values()) + sum(st["extra_macs"] for st in units)),
+            "events": float(sum(st["events"] for st in units)),
+            "slots": float(sum(st["slots"] for st in units)),
+        }
+
     def block_stats(self) -> list[dict]:
         """Per block: firing rate (nonzero spike tokens / spike slots), mean merged steps per channel, fine-spike rate."""
         blocks: dict[str, dict] = {}
@@ -158,6 +169,21 @@ def recording(model: nn.Module) -> Iterator[Recording]:
         rec.dense.close()
         for _, u in units:
             u.record = False
+
+
+@contextmanager
+def counting(model: nn.Module) -> Iterator[dict[str, float]]:
+    """The ANN's dense MACs of the forwards run inside, by the same accounting (block Linears + dense ops).
+
+    Yields a dict whose ``macs`` (total over every forward, all sequences) is filled when the block ends.
+    """
+    counter = _DenseCounter(model)
+    out: dict[str, float] = {"macs": 0.0}
+    try:
+        yield out
+    finally:
+        counter.close()
+        out["macs"] = float(counter.linear_macs + sum(counter.macs.values()))
 
 
 def ann_layer_stats(model: nn.Module, batch: dict) -> list[LayerStat]:

@@ -1,0 +1,43 @@
+"""SpikeVLA beside its ANN on the same held-out prompts (``spikevla convert target=vla``'s metrics).
+
+Per prompt (frames + instruction of held-out *train* episodes, never the evaluated split): the next-token
+logits at the answer's first position (relative MSE against the ANN's), whether the greedy answers agree, and
+the energy of one query (tower + projector for the frames, LLM prefill + decoding) by vla/meter.py.
+"""
+
+from __future__ import annotations
+
+import torch
+
+from spikevla_cli.vla.meter import VLAMeter
+
+
+@torch.no_grad()
+def first_logits(vla, sample: dict) -> torch.Tensor:
+    """(V,) next-token logits after the prompt (the modality mask goes to a Spike-L LLM)."""
+    from spikevla_cli.vla.prompt import IMAGE_ID
+
+    x = torch.tensor([vla.expand(sample["ids"])], device=vla.device)
+    emb = vla.embed(x, vla.encode_frames(sample["frames"]))
+    extra = {"modality_mask": x == IMAGE_ID} if hasattr(vla.llm, "spike_l_config") else {}
+    return vla.llm(inputs_embeds=emb, logits_to_keep=1, **extra).logits[0, -1].float()
+
+
+def compare(ann, snn, samples: list[dict], e_mac_pj: float = 4.6, e_ac_pj: float = 0.9) -> dict[str, float]:
+    """Mean over ``samples``: ``logit_rel_mse``, ``answer_agreement``, ``energy_j`` / ``ann_energy_j`` per query
+    and per module, firing rates; plus ``mem_mb`` / ``ann_mem_mb``."""
+    meters = {"ann": VLAMeter(ann, e_mac_pj, e_ac_pj), "snn": VLAMeter(snn, e_mac_pj, e_ac_pj)}
+    mse, agree = [], []
+    for s in samples:
+        a, b = first_logits(ann, s), first_logits(snn, s)
+        mse.append(float((a - b).pow(2).mean() / a.pow(2).mean().clamp_min(1e-12)))
+        texts = [m.answer(s["ids"], m.encode(s["frames"])) for m in meters.values()]
+        agree.append(float(texts[0] == texts[1]))
+    n = max(len(samples), 1)
+    out = {"logit_rel_mse": sum(mse) / n, "answer_agreement": sum(agree) / n, "prompts": float(len(samples))}
+    for tag, m in meters.items():
+        pre = "ann_" if tag == "ann" else ""
+        out.update({f"{pre}{k}": v / n for k, v in m.energy().items()})
+        out[f"{pre}mem_mb"] = m.mem_mb()
+    out.update(meters["snn"].rates())
+    return out
