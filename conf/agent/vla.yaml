@@ -26,4 +26,6 @@ calibration:                   # Spike-V thresholds, Spike-L saliency + GPTQ Hes
   samples_per_episode: 4       # decision points per episode (evenly spaced): 32 prompts x (32 visual + ~45 text) tokens
   image_px: 96                 # render size, resized to the model's 64 px (as the SFT data: docs/vla.md)
   batch_size: 8                # frames per Spike-V calibration batch
+  annotations: null            # full scale: a data=vlnce folder (NaVILA train annotations + rendered frames) instead of the embedded replay
+  annotation_file: train.json
 cache_dir: ~/.cache/spikevla/spike_vla   # converted models keyed by checkpoint files + every setting above (null: convert every time)

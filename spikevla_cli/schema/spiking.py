@@ -40,6 +40,8 @@ class VlaCalibration(Section):
     samples_per_episode: PosInt = None
     image_px: PosInt = None
     batch_size: PosInt = None
+    annotations: Name | None = None
+    annotation_file: Name = None
 
 
 VlaModule = Literal["vision", "llm"]

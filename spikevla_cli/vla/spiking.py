@@ -24,7 +24,6 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
 import torch
 from torch import nn
 
@@ -32,6 +31,7 @@ from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.snn.converter import ConversionConfig
 from spikevla_cli.snn.spike_l import SpikeLConfig
 from spikevla_cli.snn.spike_l.quant import METHODS as QUANT_METHODS
+from spikevla_cli.vla.calib import calibration_samples, llm_batches
 
 MODULES = ("vision", "llm")
 FORMAT, META = 1, "spikevla_vla.json"
@@ -157,62 +157,6 @@ class SpikingTower(nn.Module):
             c["dense_macs"] += n * sum(s.dense_macs for s in stats)
             c["all_sops"] += n * sum(s.sops for s in stats)
         return sim.decoded(self.timesteps)
-
-
-# ---- calibration data -------------------------------------------------------------------------------------------
-def calibration_samples(vla, cal: Mapping, eval_split: str | None = None, extra: int = 0) -> list[dict]:
-    """[{"frames": (F, S, S, 3) uint8, "ids": prompt ids, "episode": k}] from ground-truth replays of the first
-    ``calibration.episodes`` (+ ``extra`` held-out ones, ``episode`` >= episodes) train episodes."""
-    from spikevla_cli.vla.prompt import build_ids
-    from spikevla_cli.vla.sft_data import replay
-    from spikevla_cli.vln.benchmark import resolve_path
-    from spikevla_cli.vln.dataset import load_r2r
-    from spikevla_cli.vln.embedded.sim import DiscreteSim, SimConfig
-
-    split, n = str(cal.get("split", "train")), int(cal.get("episodes", 8))
-    if eval_split is not None and split == str(eval_split):
-        raise SpikevlaError(
-            f"agent.calibration.split={split}: must differ from the evaluated split {eval_split}"
-        )
-    root = resolve_path(str(cal.get("data_dir", "data/vln/embedded")))
-    if not (root / split).is_dir():
-        raise SpikevlaError(f"agent.calibration.data_dir={root}: has no {split}/ split")
-    eps = [e for e in load_r2r(root, split)[0] if e.gt_actions][: n + int(extra)]
-    if not eps:
-        raise SpikevlaError(f"agent.calibration.episodes={n}: {root}/{split} has no episodes with actions")
-    px, meta = int(cal.get("image_px", 96)), vla.meta
-    sim = DiscreteSim(
-        root / "scenes", SimConfig(width=px, height=px, render=True, shortest_path_sensor=False)
-    )
-    black = np.zeros((meta.image_size, meta.image_size, 3), np.uint8)
-    out = []
-    try:
-        for j, ep in enumerate(eps):
-            seen, samples = replay(sim, ep, meta.image_size, meta.frames)
-            ids = build_ids(vla.tokenizer, meta.prompt, ep.instruction_text, meta.frames)
-            pick = np.unique(np.linspace(0, len(samples) - 1, int(cal.get("samples_per_episode", 4))).round())
-            for k in pick.astype(int):
-                frames = np.stack([seen[i] if i >= 0 else black for i in samples[k][0]])
-                out.append({"frames": torch.from_numpy(frames), "ids": ids, "episode": j})
-    finally:
-        if hasattr(sim, "close"):
-            sim.close()
-    return out
-
-
-@torch.no_grad()
-def llm_batches(vla, samples: list[dict]) -> list[dict]:
-    """Spike-L / GPTQ calibration batches: inputs_embeds with the frames' tokens, the visual-position mask."""
-    from spikevla_cli.vla.prompt import IMAGE_ID
-
-    out = []
-    for s in samples:
-        x = torch.tensor([vla.expand(s["ids"])], device=vla.device)
-        emb = vla.embed(x, vla.encode_frames(s["frames"]))
-        out.append(
-            {"inputs_embeds": emb, "attention_mask": torch.ones_like(x), "modality_mask": x == IMAGE_ID}
-        )
-    return out
 
 
 # ---- conversion, saving, the cache ------------------------------------------------------------------------------
