@@ -34,7 +34,7 @@ system-deps:
 
 # The main job on the embedded default (<= 10 min on 2 CPU cores): Spike-V conversion -> VLN eval of the oracle and
 # the baselines on the embedded houses (discrete; legged with the shipped Spike-A walking) -> the shipped ANN VLA and
-# its shuffled-instruction twin on the same first DEMO_VLA_EPISODES episodes -> Go2 tracking of the shipped ANN and
+# its shuffled-instruction twin and the SpikeVLA on the same first DEMO_VLA_EPISODES episodes -> Go2 tracking of the shipped ANN and
 # Spike-A -> `spikevla report` of exactly these runs (tag demo:<DEMO_ID>), printed and left in DEMO_OUT.
 DEMO_ID := $(shell date +%Y%m%d-%H%M%S)
 DEMO_OUT ?= outputs/demo/report
@@ -56,8 +56,9 @@ demo:
 	$(BIN)/spikevla eval embedded experiment=paper_table3_legged hydra.sweeper.params.agent=oracle eval.episodes=$(DEMO_LEGGED_EPISODES) eval.progress=false $(DEMO_TAG)
 	$(DEMO_VLA)
 	$(DEMO_VLA) agent.instructions=shuffled
-	# SpikeVLA (Spike-V + Spike-L, T=16) on the same episodes: enabled when Spike-L is merged (agent.spiking=true)
-	# $(DEMO_VLA) agent.spiking=true "agent.modules=[vision,llm]" agent.timesteps=16
+	# SpikeVLA (Spike-V on the tower + Spike-L on the LLM, T=16; converted at start-up from train-episode calibration
+	# prompts, then cached) on the same episodes
+	$(DEMO_VLA) agent.spiking=true "agent.modules=[vision,llm]" agent.timesteps=16
 	$(BIN)/spikevla eval go2 experiment=paper_table4 eval.episodes=$(DEMO_GO2_EPISODES) eval.video=false $(DEMO_TAG)
 	$(BIN)/spikevla report report.tag=demo:$(DEMO_ID) report.out=$(DEMO_OUT)
 
