@@ -1,4 +1,4 @@
-"""Fault injection: kill -9, SIGINT and SIGTERM at random points of `eval embedded` and `train-policy`, rerun until
+"""Fault injection: kill -9, SIGINT and SIGTERM at random points of `eval embedded`, `train-policy` and `finetune`, rerun until
 done, compare with an uninterrupted run: no episode lost or duplicated, at most one checkpoint interval of
 training lost per kill, no MLflow run left RUNNING (a rerun in the same output dir ends what kill -9 left).
 
@@ -208,3 +208,80 @@ def test_train_policy_survives_random_kills(tmp_path: Path, rng: random.Random) 
     assert final["iter"] == ITERATIONS - 1 and figures["max_lost"] <= 1 and figures["runs"]["RUNNING"] == 0, (
         figures
     )
+
+
+def _ft_args(cache: Path, *extra: str) -> list[str]:
+    """A tiny SFT (4 episodes, ground-truth replays, 6 steps, a checkpoint every step), cache shared by all runs."""
+    return ["finetune", "data.episodes=4", "data.eval_episodes=0", "data.noise=[0.0]", "data.render_workers=1",
+            f"data.cache_dir={cache}", f"train.max_steps={FT_STEPS}", "train.save_steps=1", "train.log_steps=1",
+            "train.batch_size=2", "train.save_every_s=null", "progress=false", "log_checkpoint_artifact=false",
+            *extra]  # fmt: skip
+
+
+FT_STEPS = 6
+
+
+def _ft_checkpoints(run_dir: Path) -> dict[int, int]:
+    """{checkpoint step: trainer_state.json global_step} of the complete checkpoints of a finetune run dir."""
+    out = {}
+    for c in (run_dir / "checkpoints").glob("checkpoint-*"):
+        try:
+            out[int(c.name.split("-")[1])] = int(
+                json.loads((c / "trainer_state.json").read_text())["global_step"]
+            )
+        except (OSError, ValueError, KeyError, IndexError):  # being written, or cut by kill -9
+            continue
+    return out
+
+
+def _ft_losses(uri: str, run_id: str) -> dict[int, float]:
+    return {m.step: m.value for m in MlflowClient(uri).get_metric_history(run_id, "train/loss")}
+
+
+@pytest.mark.slow
+def test_finetune_survives_sigterm_and_kill9(tmp_path: Path, rng: random.Random) -> None:
+    """SIGTERM mid-SFT: checkpoint, run KILLED, exit 143, ``train.resume=<run dir>`` continues at the same global
+    step; kill -9 mid-SFT: the next run ends the stale run KILLED and resumes from the last checkpoint; the SFT
+    then finishes at train.max_steps with the same losses as an uninterrupted run."""
+    uri, cache = f"sqlite:///{tmp_path / 'mlruns.db'}", tmp_path / "cache"
+    _timed(_ft_args(cache), uri, tmp_path / "ref")  # renders the cache once
+    (ref_run,) = _runs(uri)
+    ref = _ft_losses(uri, ref_run.info.run_id)
+    assert sorted(ref) == list(range(1, FT_STEPS + 1)), ref  # one loss per step (train.log_steps=1)
+    run_dir, kills, resume = tmp_path / "faulty", [], []
+
+    def newest() -> int:
+        return max(_ft_checkpoints(run_dir), default=0)
+
+    for signum in (signal.SIGTERM, signal.SIGKILL):
+        start = newest()
+        target, delay = start + rng.randint(1, 2), rng.uniform(0.0, 0.3)
+        known = {r.info.run_id for r in _runs(uri)}
+        code, err = _kill_when(_launch(_ft_args(cache, *resume), uri, run_dir), newest, target, delay, signum)
+        _traceback_free(err)
+        assert code == EXPECTED_CODE[signum], (signum, code, err[-1500:])
+        (new,) = [r for r in _runs(uri) if r.info.run_id not in known]
+        ckpts = _ft_checkpoints(run_dir)
+        assert all(step == gs for step, gs in ckpts.items()), ckpts  # checkpoint-N holds global step N
+        trained = max(_ft_losses(uri, new.info.run_id), default=start)
+        kills.append({"signal": signal.Signals(signum).name, "after_checkpoint": target, "delay_s": round(delay, 2),
+                      "exit": code, "status": new.info.status, "trained_to": trained, "checkpoint": newest(),
+                      "lost_steps": trained - newest()})  # fmt: skip
+        if signum == signal.SIGTERM:  # the handler's checkpoint is the step it stopped at: nothing lost
+            assert new.info.status == "KILLED" and newest() == trained and newest() < FT_STEPS, kills
+        resume = [f"train.resume={run_dir}"]
+    known = {r.info.run_id for r in _runs(uri)}
+    _timed(_ft_args(cache, *resume), uri, run_dir)
+    (last,) = [r for r in _runs(uri) if r.info.run_id not in known]
+    losses = _ft_losses(uri, last.info.run_id)
+    runs = _runs(uri)
+    figures = {"kills": kills, "steps": FT_STEPS, "resumed_at": min(losses) - 1, "final_checkpoint": newest(),
+               "max_loss_diff_vs_uninterrupted": max(abs(v - ref[s]) for s, v in losses.items()),
+               "max_lost_steps": max(k["lost_steps"] for k in kills), "save_steps": 1,
+               "runs": {s: sum(r.info.status == s for r in runs) for s in ("FINISHED", "KILLED", "FAILED", "RUNNING")}}  # fmt: skip
+    _report("finetune", figures)
+    assert min(losses) - 1 == kills[-1]["checkpoint"], figures  # resumed at the kill -9 run's last checkpoint
+    assert newest() == FT_STEPS and last.info.status == "FINISHED", figures
+    assert figures["max_lost_steps"] <= 1 and figures["runs"]["RUNNING"] == 0, figures
+    assert figures["runs"]["KILLED"] == 2, figures  # SIGTERM's own, and the kill -9 run ended by the rerun
+    assert figures["max_loss_diff_vs_uninterrupted"] < 1e-4, figures

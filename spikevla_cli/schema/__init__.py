@@ -126,7 +126,7 @@ def check(schema: type, data: Mapping[str, Any], prefix: str = "") -> None:
         # a union (``PosInt | list[PosInt]``) reports every branch: the deepest names what is wrong inside the value
         err = max(exc.errors(), key=lambda e: len(e["loc"]))
         cause = (err.get("ctx") or {}).get("error")
-        loc = (*err["loc"], cause.key) if isinstance(cause, KeyedError) else err["loc"]
+        loc = (*err["loc"], *cause.key.split(".")) if isinstance(cause, KeyedError) else err["loc"]
         key, value = _locate(data, loc)
         key = ".".join(k for k in (prefix, key) if k)
         raise SpikevlaError(f"{key}={format_value(value)}: {_why(err)}") from None

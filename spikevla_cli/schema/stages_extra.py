@@ -6,10 +6,25 @@ stay in ``spikevla_cli/vla``; here only types, sizes and sets, checked before an
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Annotated, Literal
+
+from pydantic import Field, model_validator
 
 from spikevla_cli.schema.common import StageConfig
-from spikevla_cli.schema.fields import Bool, Name, NonNegFloat, NonNegInt, PosFloat, PosInt, Prob, Section
+from spikevla_cli.schema.fields import (
+    Bool,
+    Float,
+    Int,
+    KeyedError,
+    Name,
+    NonNegFloat,
+    NonNegInt,
+    PosFloat,
+    PosInt,
+    Prob,
+    Section,
+    Text,
+)
 from spikevla_cli.schema.registry import register
 
 OnOff = Literal["on", "off", True, False]  # YAML 1.1 reads a bare on/off as a bool
@@ -19,11 +34,14 @@ class LoraConfig(Section):
     r: PosInt = None
     alpha: PosFloat = None
     dropout: Prob = None
-    target_modules: list[Name] = None
+    target_modules: Annotated[list[Name], Field(min_length=1)] = None
     freeze_vision: Bool = None
 
 
 class FinetuneTrain(Section):
+    """``train``: HF Trainer's arguments (``scheduler`` is checked against transformers' SchedulerType by the
+    stage, which imports transformers anyway)."""
+
     max_steps: PosInt | None = None
     epochs: PosFloat = None
     lr: PosFloat = None
@@ -47,9 +65,122 @@ class FinetuneTrain(Section):
     num_workers: NonNegInt = None
 
 
+class Sensor(Section):
+    width: PosInt = None
+    height: PosInt = None
+    hfov: Annotated[PosFloat, Field(lt=180)] = None  # degrees (a pinhole camera sees less than 180)
+    position_y: Float = None
+    forward_step: PosFloat = None
+    turn_angle: PosFloat = None
+    radius: PosFloat = None
+
+
 class FinetuneData(Section):
+    name: Literal["embedded", "vlnce"] = None  # data=imagenet is convert's group
+    train_dirs: Annotated[list[Name], Field(min_length=1)] = None
+    split: Name = None
     episodes: PosInt | None = None
+    eval_dir: Name | None = None
+    eval_split: Name = None
     eval_episodes: NonNegInt | None = None
+    eval_samples: PosInt | None = None
+    noise: Annotated[list[Prob], Field(min_length=1)] = None
+    stop_duplicates: PosInt = None
+    max_steps: PosInt = None
+    cache_dir: Name = None
+    shard_episodes: PosInt = None
+    render_workers: PosInt = None
+    sensor: Sensor = None
+    root: Name | None = None  # data=vlnce
+    train_file: Name = None
+    eval_file: Name | None = None
+
+
+class VisionConfig(Section):
+    """``model.vision.config``: a SiglipVisionConfig (the tiny tower is built from it)."""
+
+    hidden_size: PosInt = None
+    intermediate_size: PosInt = None
+    num_hidden_layers: PosInt = None
+    num_attention_heads: PosInt = None
+    patch_size: PosInt = None
+    layer_norm_eps: PosFloat = None
+    hidden_act: Literal["gelu", "gelu_pytorch_tanh", "gelu_new", "relu", "silu", "quick_gelu"] = None
+    vision_use_head: Bool = None
+
+    @model_validator(mode="after")
+    def _heads(self) -> VisionConfig:
+        if self.hidden_size and self.num_attention_heads and self.hidden_size % self.num_attention_heads:
+            raise KeyedError(
+                "hidden_size", f"not divisible by num_attention_heads={self.num_attention_heads}"
+            )
+        return self
+
+
+class LlmConfig(Section):
+    """``model.llm.config``: a LlamaConfig (vocabulary and special ids come from the tokenizer)."""
+
+    hidden_size: PosInt = None
+    intermediate_size: PosInt = None
+    num_hidden_layers: PosInt = None
+    num_attention_heads: PosInt = None
+    num_key_value_heads: PosInt = None
+    max_position_embeddings: PosInt = None
+    rms_norm_eps: PosFloat = None
+    tie_word_embeddings: Bool = None
+
+    @model_validator(mode="after")
+    def _heads(self) -> LlmConfig:
+        heads, kv = self.num_attention_heads, self.num_key_value_heads
+        if self.hidden_size and heads and self.hidden_size % heads:
+            raise KeyedError("hidden_size", f"not divisible by num_attention_heads={heads}")
+        if heads and kv and heads % kv:
+            raise KeyedError("num_key_value_heads", f"does not divide num_attention_heads={heads}")
+        return self
+
+
+class Tower(Section):
+    name_or_path: Name | None = None
+    config: VisionConfig = None
+
+
+class Llm(Section):
+    name_or_path: Name | None = None
+    tokenizer: Name | None = None
+    config: LlmConfig = None
+
+
+class TokenizerConfig(Section):
+    vocab_size: Annotated[int, Field(strict=True, ge=16)] = None  # room for the 4 specials and the alphabet
+    max_token_length: PosInt = None
+
+
+class VlaModel(Section):
+    name: Literal["vla_tiny", "navila_8b"] = None
+    frames: PosInt = None
+    image_size: PosInt = None
+    select_layer: Int = None
+    max_new_tokens: PosInt = None
+    prompt: Text | None = None
+    projector_path: Name | None = None
+    tokenizer: TokenizerConfig = None
+    vision: Tower = None
+    llm: Llm = None
+
+    @model_validator(mode="after")
+    def _consistent(self) -> VlaModel:
+        if self.prompt is not None and (self.prompt.count("<image>") != 1 or "{history}" not in self.prompt
+                                        or "{instruction}" not in self.prompt):  # fmt: skip
+            raise ValueError("needs {history}, one <image> (the current frame) and {instruction}")
+        built = self.vision is not None and self.vision.config is not None and not self.vision.name_or_path
+        patch = self.vision.config.patch_size if built else None
+        if patch and self.image_size and patch > self.image_size:
+            raise KeyedError("image_size", f"smaller than one patch (model.vision.config.patch_size={patch})")
+        if built and self.vision.config.num_hidden_layers and self.select_layer is not None:
+            n = self.vision.config.num_hidden_layers  # hidden_states holds n + 1 entries (embeddings first)
+            if not -(n + 1) <= self.select_layer <= n:
+                raise KeyedError("select_layer", f"the vision tower has {n} layers (choose -{n + 1}..{n})")
+        return self
 
 
 @register("finetune")
@@ -60,6 +191,7 @@ class FinetuneConfig(StageConfig):
     log_checkpoint_artifact: Bool = None
     train: FinetuneTrain = None
     data: FinetuneData = None
+    model: VlaModel = None
 
 
 class Report(Section):

@@ -113,6 +113,9 @@ class Agent(Section):
     probs: Annotated[list[Prob], Field(min_length=4, max_length=4), AfterValidator(_distribution)] = None
     forward_steps: PosInt = None
     seed: Int = None
+    checkpoint: Name | None = None  # agent=vla: a VLA directory (its files are checked when it is loaded)
+    instructions: Literal["own", "shuffled"] = None
+    torch_threads: PosInt | None = None
 
 
 class Metrics(Section):

@@ -45,6 +45,13 @@ def check(cfg: DictConfig) -> None:
     if cfg.train.max_steps is not None and int(cfg.train.max_steps) < 1:
         raise SpikevlaError(f"train.max_steps={cfg.train.max_steps}: must be >= 1 (or null: train.epochs)")
     _switch(cfg.train.lora, "train.lora")
+    from transformers import SchedulerType
+
+    try:
+        SchedulerType(str(cfg.train.scheduler))
+    except ValueError:
+        choices = ", ".join(s.value for s in SchedulerType)
+        raise SpikevlaError(f"train.scheduler={cfg.train.scheduler}: choose one of {choices}") from None
 
 
 def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
@@ -86,6 +93,11 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     with state.main_process_first():  # rank 0 renders the cache, the others then read it
         train_ds = corpus.sft_dataset(cfg, train_set, vla, train=True)
         eval_ds = corpus.sft_dataset(cfg, eval_set, vla, train=False) if eval_set is not None else None
+    positions, longest = int(vla.llm.config.max_position_embeddings), getattr(train_ds, "max_length", 0)
+    if longest > positions:  # RoPE would run past the positions the model is built for: meaningless results
+        raise SpikevlaError(
+            f"model.llm.config.max_position_embeddings={positions}: the longest SFT sample has {longest} tokens"
+        )
     n_params = sum(p.numel() for p in vla.parameters())
     tracker.log_metrics({"data/train_samples": len(train_ds), "data/train_episodes": len(train_set.episodes),
                          "data/eval_samples": len(eval_ds or []), "model/params_m": n_params / 1e6,
@@ -106,8 +118,10 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
         trainer.train(resume_from_checkpoint=resume)
     finally:
         saver.uninstall()
-    if saver.stop_signal is not None:
-        raise KeyboardInterrupt  # the checkpoint is written; the run ends KILLED
+    if saver.stop_signal is not None:  # the checkpoint is written; the run ends KILLED, exit 128 + signum
+        from spikevla_cli.signals import Interrupted
+
+        raise Interrupted(saver.stop_signal)
     metrics = {"train/global_step": float(trainer.state.global_step)}
     if eval_ds is not None:
         ev = trainer.evaluate()

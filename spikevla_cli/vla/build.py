@@ -113,9 +113,9 @@ def build_vla(model_cfg: Mapping, tokenizer, seed: int = 0, precision: str = "fp
 
         try:
             proj.load_state_dict(load_file(str(m["projector_path"])))
-        except (OSError, RuntimeError) as e:
+        except Exception as e:  # noqa: BLE001 - OSError, a shape mismatch, or safetensors' own SafetensorError
             raise SpikevlaError(
-                f"model.projector_path={m['projector_path']}: {str(e).splitlines()[0]}"
+                f"model.projector_path={m['projector_path']}: cannot load ({str(e).splitlines()[0][:200]})"
             ) from None
     return NavilaVLA(vision, proj.to(dtype), llm, tokenizer, meta)
 
@@ -132,7 +132,12 @@ def apply_lora(vla: NavilaVLA, lora: Mapping) -> NavilaVLA:
         target_modules=list(lora["target_modules"]),
         task_type="CAUSAL_LM",
     )
-    vla.llm = get_peft_model(vla.llm, conf)
+    try:
+        vla.llm = get_peft_model(vla.llm, conf)
+    except ValueError as e:  # peft: target modules not found in the base model
+        raise SpikevlaError(
+            f"train.lora_config.target_modules={list(lora['target_modules'])}: {str(e).splitlines()[0][:200]}"
+        ) from None
     if lora.get("freeze_vision"):
         vla.vision.requires_grad_(False)
     return vla

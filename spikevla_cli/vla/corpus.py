@@ -39,20 +39,30 @@ class EpisodeSet:
         return [e.instruction_text for e in self.episodes]
 
 
-def _embedded(dirs: list, split: str, limit) -> EpisodeSet:
+def _embedded(
+    dirs: list, split: str, limit, keys=("data.train_dirs", "data.split", "data.episodes")
+) -> EpisodeSet:
+    """Episodes with ground-truth actions of ``split`` in ``dirs``; ``keys`` name (dirs, split, limit) in errors."""
     from spikevla_cli.vln.benchmark import resolve_path
     from spikevla_cli.vln.dataset import load_r2r
 
+    dirs_key, split_key, limit_key = keys
+    shown = "[" + ",".join(str(d) for d in dirs) + "]" if dirs_key.endswith("dirs") else str(dirs[0])
     out, left = EpisodeSet(), None if limit is None else int(limit)
     if left is not None and left < 1:
-        raise SpikevlaError(f"data.episodes={limit}: must be >= 1 (or null: all)")
+        raise SpikevlaError(f"{limit_key}={limit}: must be >= 1 (or null: all)")
     for d in dirs:
         if left == 0:
             break
         p = resolve_path(str(d))
+        if not p.is_dir():
+            raise SpikevlaError(f"{dirs_key}={shown}: {p} is not a directory")
         if not (p / split).is_dir():
+            splits = sorted(c.name for c in p.iterdir() if c.is_dir() and c.name != "scenes")
+            if splits and (p / "scenes").is_dir():  # a dataset folder, without this split
+                raise SpikevlaError(f"{split_key}={split}: {p} has no {split}/ (it has: {', '.join(splits)})")
             raise SpikevlaError(
-                f"data.train_dirs: {p} has no {split}/ folder (make one with scripts/gen_embedded_vln.py --out {p})"
+                f"{dirs_key}={shown}: {p} has no {split}/ folder (make one with scripts/gen_embedded_vln.py --out {p})"
             )
         eps, _ = load_r2r(p, split)
         eps = [e for e in eps if e.gt_actions]
@@ -61,7 +71,7 @@ def _embedded(dirs: list, split: str, limit) -> EpisodeSet:
         if eps:
             out.groups.append((p, eps))
     if not out.episodes:
-        raise SpikevlaError(f"data.train_dirs={list(dirs)}: no {split} episodes with ground-truth actions")
+        raise SpikevlaError(f"{dirs_key}={shown}: no {split} episodes with ground-truth actions")
     return out
 
 
@@ -80,7 +90,8 @@ def load_data(data: DictConfig) -> tuple[EpisodeSet, EpisodeSet | None]:
     train = _embedded(list(data.train_dirs), str(data.split), data.episodes)
     ev = None
     if data.get("eval_dir") and int(data.get("eval_episodes") or 0) > 0:
-        ev = _embedded([data.eval_dir], str(data.eval_split), data.eval_episodes)
+        ev = _embedded([data.eval_dir], str(data.eval_split), data.eval_episodes,
+                       ("data.eval_dir", "data.eval_split", "data.eval_episodes"))  # fmt: skip
     return train, ev
 
 

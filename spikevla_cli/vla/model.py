@@ -41,6 +41,19 @@ class VLAMeta:
     max_new_tokens: int = 16  # greedy decoding budget for one answer
 
 
+def _check_meta(meta: VLAMeta, where: str) -> None:
+    """Types and ranges of ``vla.json`` (a file is data: a wrong field is a one-line error, not a crash later)."""
+    for name in ("frames", "image_size", "vision_hidden", "llm_hidden", "max_new_tokens"):
+        v = getattr(meta, name)
+        if isinstance(v, bool) or not isinstance(v, int) or v < 1:
+            raise SpikevlaError(f"{where} {name}={v!r}: expected a positive integer")
+    if isinstance(meta.select_layer, bool) or not isinstance(meta.select_layer, int):
+        raise SpikevlaError(f"{where} select_layer={meta.select_layer!r}: expected an integer")
+    p = meta.prompt
+    if not isinstance(p, str) or p.count("<image>") != 1 or "{history}" not in p or "{instruction}" not in p:
+        raise SpikevlaError(f"{where} prompt: needs {{history}}, one <image> and {{instruction}}")
+
+
 class MlpDownsampleProjector(nn.Module):
     """NaVILA's ``mlp_downsample``: pad the g x g patch grid to even, fold 2x2 patches into channels,
     LayerNorm(4C) -> Linear(4C, D) -> GELU -> Linear(D, D). ``(N, g*g, C) -> (N, ceil(g/2)**2, D)``."""
@@ -258,15 +271,36 @@ class NavilaVLA(nn.Module):
             meta = VLAMeta(**json.loads((root / "vla.json").read_text()))
         except (TypeError, json.JSONDecodeError) as e:
             raise SpikevlaError(f"{key}={path}: vla.json is malformed ({e})") from None
+        _check_meta(meta, f"{key}={path}: vla.json")
         kw = _dtype_kw(dtype)
-        vision = SiglipVisionModel.from_pretrained(root / "vision", attn_implementation="sdpa", **kw)
-        llm = LlamaForCausalLM.from_pretrained(root / "llm", attn_implementation="sdpa", **kw)
+        parts = {}
+        for name, loader in (("vision", SiglipVisionModel), ("llm", LlamaForCausalLM)):
+            try:
+                parts[name] = loader.from_pretrained(root / name, attn_implementation="sdpa", **kw)
+            except Exception as e:  # noqa: BLE001 - a file is data: any parse failure is this one-line error
+                why = str(e).splitlines()[0][:200] if str(e) else type(e).__name__
+                raise SpikevlaError(f"{key}={path}: cannot load {name}/ ({why})") from None
+        vision, llm = parts["vision"], parts["llm"]
         proj = MlpDownsampleProjector(meta.vision_hidden, meta.llm_hidden)
         try:
             proj.load_state_dict(load_file(root / "projector.safetensors"))
         except RuntimeError as e:
             raise SpikevlaError(
-                f"{key}={path}: projector.safetensors does not match vla.json ({e})"
+                f"{key}={path}: projector.safetensors does not match vla.json ({str(e).splitlines()[0][:200]})"
             ) from None
-        model = cls(vision, proj.to(dtype), llm, load_tokenizer(root / "tokenizer", key), meta)
+        except Exception as e:  # noqa: BLE001 - safetensors raises its own SafetensorError for a damaged file
+            raise SpikevlaError(f"{key}={path}: projector.safetensors is unreadable ({e})") from None
+        n_layers = int(vision.config.num_hidden_layers)
+        if not -(n_layers + 1) <= meta.select_layer <= n_layers:
+            raise SpikevlaError(
+                f"{key}={path}: vla.json select_layer={meta.select_layer} but vision/ has {n_layers} layers"
+            )
+        for part, module in (("vision", vision), ("projector", proj), ("llm", llm)):
+            bad = next((n for n, w in module.state_dict().items() if not torch.isfinite(w).all()), None)
+            if bad:
+                raise SpikevlaError(f"{key}={path}: {part} weight {bad} is not finite (NaN or inf)")
+        try:
+            model = cls(vision, proj.to(dtype), llm, load_tokenizer(root / "tokenizer", key), meta)
+        except SpikevlaError as e:  # tokenizer vs LLM, image size vs tower: name the checkpoint
+            raise SpikevlaError(f"{key}={path}: {e}") from None
         return model.to(device).eval()

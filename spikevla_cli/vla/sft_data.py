@@ -18,6 +18,7 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
+import zipfile
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
@@ -156,9 +157,15 @@ def build_cache(
     """
     from tqdm import tqdm
 
-    root = Path(root).expanduser() / cache_key(spec)
-    root.mkdir(parents=True, exist_ok=True)
-    (root / "spec.json").write_text(json.dumps(spec, indent=1, default=str))
+    base = Path(root).expanduser()
+    root = base / cache_key(spec)
+    try:
+        root.mkdir(parents=True, exist_ok=True)
+        (root / "spec.json").write_text(json.dumps(spec, indent=1, default=str))
+    except OSError as e:
+        raise SpikevlaError(
+            f"data.cache_dir={base}: cannot write the SFT cache there ({e.strerror})"
+        ) from None
     jobs = [(i, lvl) for lvl in spec["noise"] for i in range(len(episodes))]
     shards = [jobs[k : k + shard_episodes] for k in range(0, len(jobs), shard_episodes)]
     dirs = [root / f"shard_{s:04d}" for s in range(len(shards))]
@@ -184,17 +191,39 @@ def build_cache(
     return dirs
 
 
-def load_shards(dirs: Sequence[Path], image_size: int) -> tuple[list[np.ndarray], dict[str, np.ndarray]]:
-    """Frames (one memmap per shard) and the samples of all shards (``shard`` column added)."""
+def load_shards(
+    dirs: Sequence[Path], image_size: int, key: str = "data.cache_dir"
+) -> tuple[list[np.ndarray], dict[str, np.ndarray]]:
+    """Frames (one memmap per shard) and the samples of all shards (``shard`` column added).
+
+    A shard is checked against its ``done`` record (frame and sample counts) and its sample rows against its
+    frames, so a truncated or overwritten shard is a one-line error naming ``key`` (the cache root), not an
+    index error in the middle of training.
+    """
     frames, parts = [], []
+    frame_bytes = image_size * image_size * 3
     for s, d in enumerate(dirs):
+        where = f"{key}={d.parent.parent}: SFT cache shard {d.parent.name}/{d.name}"
+        fix = f"delete {d} to render it again"
         try:
+            done = json.loads((d / "done").read_text())
             smp = dict(np.load(d / "samples.npz"))
             raw = np.memmap(d / "frames.u8", dtype=np.uint8, mode="r")
-        except (OSError, ValueError) as e:
-            raise SpikevlaError(f"SFT cache {d}: unreadable ({e}); delete it to rebuild") from None
-        if raw.size % (image_size * image_size * 3):
-            raise SpikevlaError(f"SFT cache {d}: frames.u8 size does not match image_size={image_size}")
+            n_frames, n_samples = int(done["frames"]), int(done["samples"])
+            rows = smp["frames"]
+            if rows.ndim != 2 or any(len(smp[k]) != len(rows) for k in ("kind", "repeat", "instruction")):
+                raise ValueError("samples.npz columns have different lengths")
+        except (OSError, ValueError, KeyError, TypeError, EOFError, zipfile.BadZipFile) as e:
+            raise SpikevlaError(f"{where} is unreadable ({str(e).splitlines()[0][:120]}); {fix}") from None
+        if raw.size != n_frames * frame_bytes:
+            raise SpikevlaError(
+                f"{where} is corrupt: frames.u8 holds {raw.size} bytes, {n_frames} frames of {image_size} px need "
+                f"{n_frames * frame_bytes}; {fix}"
+            )
+        if len(rows) != n_samples or (len(rows) and int(rows.max()) >= n_frames):
+            raise SpikevlaError(
+                f"{where} is corrupt: samples.npz does not match its {n_frames} frames; {fix}"
+            )
         frames.append(raw.reshape(-1, image_size, image_size, 3))
         smp["shard"] = np.full(len(smp["kind"]), s, np.int32)
         parts.append(smp)

@@ -40,6 +40,11 @@ class SFTDataset(torch.utils.data.Dataset):
     def __len__(self) -> int:
         return len(self.index)
 
+    @property
+    def max_length(self) -> int:
+        """Tokens of the longest sample (longest prompt + longest answer): must fit the LLM's positions."""
+        return max(map(len, self._prompt.values())) + max(map(len, self._answers.values()))
+
     def kind_counts(self) -> dict[str, int]:
         k = self.s["kind"][self.index]
         return {name: int((k == i).sum()) for i, name in enumerate(KINDS)}

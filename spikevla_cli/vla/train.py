@@ -85,8 +85,10 @@ class SaveAndStopCallback(TrainerCallback):
             signal.signal(sig, h)
 
     def _handle(self, signum, frame) -> None:
-        if self.stop_signal is not None:  # a second signal: stop now
-            raise KeyboardInterrupt
+        if (
+            self.stop_signal is not None
+        ):  # a second signal: stop now (exit 128 + signum, see signals.exit_code)
+            raise KeyboardInterrupt(f"signal {signum}")
         self.stop_signal = signum
 
     def on_step_end(self, args, state, control, **kw):
@@ -114,11 +116,18 @@ def action_metrics(pred) -> dict[str, float]:
 
 
 def resolve_resume(resume) -> str | None:
-    """``train.resume`` = a checkpoint dir or a run dir (its latest ``checkpoints/checkpoint-*``)."""
+    """``train.resume`` = a checkpoint dir or a run dir (its latest complete ``checkpoints/checkpoint-*``).
+
+    In a run dir a checkpoint a kill -9 cut short (unreadable trainer state, no weights) is passed over for the
+    one before it; a checkpoint dir named directly must be complete.
+    """
     if resume in (None, "", False):
         return None
     p = Path(str(resume)).expanduser()
     if (p / "trainer_state.json").is_file():
+        why = _incomplete(p)
+        if why:
+            raise SpikevlaError(f"train.resume={resume}: {why}")
         return str(p)
     for base in (p / "checkpoints", p):
         cks = sorted(
@@ -126,9 +135,26 @@ def resolve_resume(resume) -> str | None:
             key=lambda c: int(c.name.split("-")[-1]) if c.name.split("-")[-1].isdigit() else -1,
         )
         cks = [c for c in cks if (c / "trainer_state.json").is_file()]
+        good = [c for c in cks if not _incomplete(c)]
+        if good:
+            return str(good[-1])
         if cks:
-            return str(cks[-1])
+            raise SpikevlaError(f"train.resume={resume}: no complete checkpoint ({_incomplete(cks[-1])})")
     raise SpikevlaError(f"train.resume={resume}: no checkpoint (checkpoint-*/trainer_state.json) found there")
+
+
+def _incomplete(ckpt: Path) -> str | None:
+    """Why HF Trainer could not resume from ``ckpt`` (None: it can)."""
+    import json
+
+    try:
+        int(json.loads((ckpt / "trainer_state.json").read_text())["global_step"])
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        return f"{ckpt.name}/trainer_state.json is unreadable ({type(e).__name__}: {e})"
+    weights = ("model.safetensors", "pytorch_model.bin", "adapter_model.safetensors")
+    if not any((ckpt / w).is_file() for w in weights):
+        return f"{ckpt.name} has no model weights ({', '.join(weights)})"
+    return None
 
 
 def training_args(t: Mapping, out_dir: Path, device: str, precision: str, progress: bool, seed: int):

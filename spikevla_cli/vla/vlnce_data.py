@@ -27,17 +27,20 @@ def load_annotations(root, name: str, limit=None) -> list[dict]:
     path = Path(str(root)).expanduser() / str(name)
     if not path.is_file():
         raise SpikevlaError(f"data.root={root}: {name} not found")
+    where = f"data.root={root}: {name}"
     try:
         recs = json.loads(path.read_text())
-    except json.JSONDecodeError as e:
-        raise SpikevlaError(f"{path}: malformed JSON ({e})") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise SpikevlaError(f"{where} is malformed JSON ({e})") from None
     if not isinstance(recs, list) or not recs:
-        raise SpikevlaError(f"{path}: expected a non-empty list of records")
+        raise SpikevlaError(f"{where}: expected a non-empty list of records")
     for i, r in enumerate(recs):
         if not isinstance(r, dict) or not {"q", "a", "frames"} <= set(r) or not r["frames"]:
-            raise SpikevlaError(f"{path}: record {i} lacks q/a/frames")
+            raise SpikevlaError(f"{where}: record {i} lacks q/a/frames")
+        if not isinstance(r["frames"], list) or not all(isinstance(f, str) for f in r["frames"]):
+            raise SpikevlaError(f"{where}: record {i} frames must be a list of image paths")
         if not parse_action(str(r["a"])).valid:
-            raise SpikevlaError(f"{path}: record {i} answer {r['a']!r} is not an action sentence")
+            raise SpikevlaError(f"{where}: record {i} answer {r['a']!r} is not an action sentence")
     return recs if limit is None else recs[: int(limit)]
 
 
@@ -62,7 +65,9 @@ class VLNCEDataset(torch.utils.data.Dataset):
     def _image(self, rel: str) -> np.ndarray:
         from PIL import Image
 
-        p = self.root / rel
+        p = (self.root / rel).resolve()
+        if not p.is_relative_to(self.root.resolve()):  # a file is data: its paths stay inside data.root
+            raise SpikevlaError(f"data.root={self.root}: frame {rel} resolves outside the data root")
         try:
             img = np.asarray(Image.open(p).convert("RGB"))
         except OSError as e:

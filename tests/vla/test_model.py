@@ -55,6 +55,55 @@ def test_bad_checkpoints_are_one_line_errors(tiny_ckpt, tokenizer) -> None:
         NavilaVLA.from_pretrained(tiny_ckpt.parent / "nothing")
 
 
+def _edit_meta(ckpt, **kw) -> None:
+    meta = json.loads((ckpt / "vla.json").read_text())
+    (ckpt / "vla.json").write_text(json.dumps({**meta, **kw}))
+
+
+def _nan_weight(path) -> None:
+    from safetensors.torch import load_file, save_file
+
+    w = load_file(path)
+    first = sorted(w)[0]
+    save_file({**w, first: torch.full_like(w[first], float("nan"))}, path)
+
+
+@pytest.mark.parametrize(
+    ("damage", "why"),
+    [
+        (lambda d: _edit_meta(d, frames="eight"), "vla.json frames='eight': expected a positive integer"),
+        (lambda d: _edit_meta(d, frames=0), "vla.json frames=0: expected a positive integer"),
+        (lambda d: _edit_meta(d, prompt="no placeholders"), "vla.json prompt: needs"),
+        (lambda d: _edit_meta(d, select_layer=5), "select_layer=5 but vision/ has 1 layers"),
+        (lambda d: _edit_meta(d, image_size=48), "model.image_size=48: the vision tower takes 32 px"),
+        (lambda d: (d / "llm" / "model.safetensors").unlink(), "cannot load llm/"),
+        (lambda d: (d / "vision" / "config.json").write_text("[1, 2]"), "cannot load vision/"),
+        (
+            lambda d: (d / "projector.safetensors").write_text("garbage"),
+            "projector.safetensors is unreadable",
+        ),
+        (lambda d: _nan_weight(d / "projector.safetensors"), "projector weight .* is not finite"),
+        (lambda d: _nan_weight(d / "llm" / "model.safetensors"), "llm weight .* is not finite"),
+    ],
+    ids=[
+        "frames-str",
+        "frames-0",
+        "prompt",
+        "select-layer",
+        "image-size",
+        "no-llm-weights",
+        "vision-config",
+        "projector-garbage",
+        "projector-nan",
+        "llm-nan",
+    ],  # fmt: skip
+)
+def test_a_damaged_checkpoint_is_one_error_naming_it(tiny_ckpt, damage, why) -> None:
+    damage(tiny_ckpt)
+    with pytest.raises(SpikevlaError, match=f"^agent.checkpoint={tiny_ckpt}: .*{why}"):
+        NavilaVLA.from_pretrained(tiny_ckpt)
+
+
 def test_tokenizer_model_mismatch(tiny_vla, tokenizer) -> None:
     from spikevla_cli.vla.tokenizer import train_tokenizer
 

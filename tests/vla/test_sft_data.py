@@ -76,3 +76,25 @@ def test_forked_render_workers_write_the_same_cache(episodes, tmp_path: Path) ->
         assert (a / "frames.u8").read_bytes() == (b / "frames.u8").read_bytes()
         sa, sb = np.load(a / "samples.npz"), np.load(b / "samples.npz")
         assert all(np.array_equal(sa[k], sb[k]) for k in sa.files)
+
+
+@pytest.mark.parametrize(
+    ("damage", "why"),
+    [
+        (lambda d: (d / "frames.u8").write_bytes((d / "frames.u8").read_bytes()[:-100]), "holds"),
+        (lambda d: (d / "frames.u8").write_bytes((d / "frames.u8").read_bytes()[: 32 * 32 * 3 * 2]), "holds"),
+        (lambda d: (d / "samples.npz").write_text("garbage"), "unreadable"),
+        (lambda d: (d / "frames.u8").unlink(), "unreadable"),
+        (lambda d: (d / "done").write_text('{"frames": 1}'), "unreadable"),
+    ],
+    ids=["cut-bytes", "cut-whole-frames", "samples-garbage", "no-frames", "done-garbage"],
+)
+def test_a_damaged_shard_is_one_error_naming_the_cache(episodes, tmp_path: Path, damage, why) -> None:
+    from spikevla_cli.errors import SpikevlaError
+
+    spec = {"image_size": 32, "frames": 8, "noise": [0.0], "seed": 0, "max_steps": 100, "tag": "damaged"}
+    dirs = build_cache(episodes[:1], _sim, tmp_path, spec, shard_episodes=1, progress=False)
+    load_shards(dirs, 32)  # intact: loads
+    damage(dirs[0])
+    with pytest.raises(SpikevlaError, match=rf"^data\.cache_dir={tmp_path}: SFT cache shard .*{why}.*delete"):
+        load_shards(dirs, 32)

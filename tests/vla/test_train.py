@@ -59,8 +59,20 @@ def test_resume_takes_the_latest_checkpoint_of_a_run(tmp_path) -> None:
         d = tmp_path / "checkpoints" / f"checkpoint-{step}"
         d.mkdir(parents=True)
         (d / "trainer_state.json").write_text(json.dumps({"global_step": step}))
+        (d / "model.safetensors").write_bytes(b"")  # only its presence is checked here (Trainer loads it)
     assert resolve_resume(str(tmp_path)).endswith("checkpoint-10")
     assert resolve_resume(str(tmp_path / "checkpoints" / "checkpoint-4")).endswith("checkpoint-4")
     assert resolve_resume(None) is None
     with pytest.raises(SpikevlaError, match="train.resume="):
         resolve_resume(str(tmp_path / "empty"))
+    ckpt = tmp_path / "checkpoints" / "checkpoint-10"
+    (ckpt / "trainer_state.json").write_text(
+        "{not json"
+    )  # cut by kill -9: the run dir resumes from the one before
+    assert resolve_resume(str(tmp_path)).endswith("checkpoint-4")
+    with pytest.raises(SpikevlaError, match=r"train.resume=.*checkpoint-10/trainer_state.json is unreadable"):
+        resolve_resume(str(ckpt))
+    (ckpt / "trainer_state.json").write_text(json.dumps({"global_step": 10}))
+    (ckpt / "model.safetensors").unlink()
+    with pytest.raises(SpikevlaError, match=r"train.resume=.*checkpoint-10 has no model weights"):
+        resolve_resume(str(ckpt))
