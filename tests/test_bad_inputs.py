@@ -177,6 +177,14 @@ class BadFiles:
     def __init__(self, factory, capsys) -> None:
         self.factory, self.capsys, self.made = factory, capsys, {}
 
+    def empty_store(self) -> Path:
+        """A new sqlite MLflow store with its schema created (copied per case: migrating one costs seconds)."""
+        if "store" not in self.made:
+            db = self.factory.mktemp("empty_store") / "mlruns.db"
+            MlflowClient(f"sqlite:///{db}").search_experiments()
+            self.made["store"] = db
+        return self.made["store"]
+
     def __call__(self, kind: str, name: str) -> Path:
         if kind not in self.made:
             tmp = self.factory.mktemp(f"bad_{kind}")
@@ -202,6 +210,7 @@ def run_case(stage: str, args: str, key: str, tmp: Path, files: BadFiles, capsys
     base = [_expand(a, tmp, files) for a in SPEC["base"][stage]]
     text = _expand(args, tmp, files)
     capsys.readouterr()  # output of a fixture run made on first use is not this case's
+    shutil.copy(files.empty_store(), tmp / "mlruns.db")  # each case its own store, migrated once (CPU)
     argv = [*stage.split(), *base, f"tracking.uri=sqlite:///{tmp / 'mlruns.db'}",
             f"hydra.run.dir={tmp / 'run'}", f"hydra.sweep.dir={tmp / 'sweep'}", *shlex.split(text)]  # fmt: skip
     try:

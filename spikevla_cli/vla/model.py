@@ -15,8 +15,10 @@ at the prompt's ``<image>`` sentinels.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
+from collections.abc import Iterator
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -39,6 +41,19 @@ class VLAMeta:
     vision_hidden: int = 256
     llm_hidden: int = 256
     max_new_tokens: int = 16  # greedy decoding budget for one answer
+
+
+@contextlib.contextmanager
+def _no_progress_bar() -> Iterator[None]:
+    from transformers.utils import logging as hf_logging
+
+    was = hf_logging.is_progress_bar_enabled()
+    hf_logging.disable_progress_bar()
+    try:
+        yield
+    finally:
+        if was:
+            hf_logging.enable_progress_bar()
 
 
 def _check_meta(meta: VLAMeta, where: str) -> None:
@@ -276,7 +291,8 @@ class NavilaVLA(nn.Module):
         parts = {}
         for name, loader in (("vision", SiglipVisionModel), ("llm", LlamaForCausalLM)):
             try:
-                parts[name] = loader.from_pretrained(root / name, attn_implementation="sdpa", **kw)
+                with _no_progress_bar():  # a tiny local checkpoint: no "Loading weights" bar before an error
+                    parts[name] = loader.from_pretrained(root / name, attn_implementation="sdpa", **kw)
             except Exception as e:  # noqa: BLE001 - a file is data: any parse failure is this one-line error
                 why = str(e).splitlines()[0][:200] if str(e) else type(e).__name__
                 raise SpikevlaError(f"{key}={path}: cannot load {name}/ ({why})") from None
@@ -290,6 +306,10 @@ class NavilaVLA(nn.Module):
             ) from None
         except Exception as e:  # noqa: BLE001 - safetensors raises its own SafetensorError for a damaged file
             raise SpikevlaError(f"{key}={path}: projector.safetensors is unreadable ({e})") from None
+        if int(vision.config.image_size) != meta.image_size:
+            raise SpikevlaError(
+                f"{key}={path}: vla.json image_size={meta.image_size} but vision/ takes {vision.config.image_size} px"
+            )
         n_layers = int(vision.config.num_hidden_layers)
         if not -(n_layers + 1) <= meta.select_layer <= n_layers:
             raise SpikevlaError(

@@ -75,7 +75,7 @@ def _nan_weight(path) -> None:
         (lambda d: _edit_meta(d, frames=0), "vla.json frames=0: expected a positive integer"),
         (lambda d: _edit_meta(d, prompt="no placeholders"), "vla.json prompt: needs"),
         (lambda d: _edit_meta(d, select_layer=5), "select_layer=5 but vision/ has 1 layers"),
-        (lambda d: _edit_meta(d, image_size=48), "model.image_size=48: the vision tower takes 32 px"),
+        (lambda d: _edit_meta(d, image_size=48), "vla.json image_size=48 but vision/ takes 32 px"),
         (lambda d: (d / "llm" / "model.safetensors").unlink(), "cannot load llm/"),
         (lambda d: (d / "vision" / "config.json").write_text("[1, 2]"), "cannot load vision/"),
         (
