@@ -45,10 +45,16 @@ def paired_sr_test(a: dict[str, float], b: dict[str, float]) -> dict[str, float]
 
 
 def paired_metric_test(a: dict[str, float], b: dict[str, float]) -> dict[str, float]:
-    """Means of a continuous metric on the common episodes and the Wilcoxon signed-rank two-sided p-value."""
+    """Means of a continuous metric on the common episodes and the Wilcoxon signed-rank two-sided p-value.
+
+    Pairs where either value is not finite (NE of an agent that ended off the navigable graph) are dropped:
+    ``episodes`` counts the pairs used.
+    """
+    import math
+
     from scipy.stats import wilcoxon
 
-    common = sorted(set(a) & set(b))
+    common = sorted(e for e in set(a) & set(b) if math.isfinite(a[e]) and math.isfinite(b[e]))
     if not common:
         raise SpikevlaError("paired test: the two evaluations share no episode")
     d = [a[e] - b[e] for e in common]

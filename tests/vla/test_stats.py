@@ -41,3 +41,5 @@ def test_wilcoxon_on_a_continuous_metric_detects_a_consistent_shift() -> None:
     assert r["episodes"] == 20 and abs(r["mean_a"] - r["mean_b"] - 0.1) < 1e-9
     assert r["p_value"] < 1e-4  # exact two-sided signed-rank: 2 / 2**20
     assert paired_metric_test(a, a)["p_value"] == 1.0
+    b["3"] = float("inf")  # an episode that ended off the navigable graph: its pair is dropped
+    assert paired_metric_test(a, b)["episodes"] == 19
