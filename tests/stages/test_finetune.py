@@ -63,7 +63,10 @@ def test_bad_input_is_one_line_through_the_cli(cli_overrides, capsys) -> None:
         ("train.lora=maybe", "train.lora=maybe: choose on or off"),
         ("train.lr=0", "train.lr=0"),
         ("data=imagenet", "data=imagenet: choose embedded or vlnce"),
-        ("data.train_dirs=[/nonexistent/vln]", "data.train_dirs: /nonexistent/vln has no train/"),
+        (
+            "data.train_dirs=[/nonexistent/vln]",
+            "data.train_dirs=[/nonexistent/vln]: /nonexistent/vln is not a dir",
+        ),
         ("train.resume=/nonexistent/run", "train.resume=/nonexistent/run: no checkpoint"),
         ("data.episodes=0", "data.episodes=0: must be >= 1"),
         ("data=vlnce", "data.root=null"),
