@@ -75,6 +75,13 @@ class Sensor(Section):
     radius: PosFloat = None
 
 
+class Dagger(Section):
+    policy: Name | None = None
+    episodes: PosInt | None = None
+    beta: Prob = None
+    max_steps: PosInt = None
+
+
 class FinetuneData(Section):
     name: Literal["embedded", "vlnce"] = None  # data=imagenet is convert's group
     train_dirs: Annotated[list[Name], Field(min_length=1)] = None
@@ -91,6 +98,7 @@ class FinetuneData(Section):
     shard_episodes: PosInt = None
     render_workers: PosInt = None
     sensor: Sensor = None
+    dagger: Dagger = None
     root: Name | None = None  # data=vlnce
     train_file: Name = None
     eval_file: Name | None = None
@@ -163,6 +171,7 @@ class VlaModel(Section):
     max_new_tokens: PosInt = None
     prompt: Text | None = None
     projector_path: Name | None = None
+    init: Name | None = None
     tokenizer: TokenizerConfig = None
     vision: Tower = None
     llm: Llm = None

@@ -45,6 +45,12 @@ def check(cfg: DictConfig) -> None:
     if cfg.train.max_steps is not None and int(cfg.train.max_steps) < 1:
         raise SpikevlaError(f"train.max_steps={cfg.train.max_steps}: must be >= 1 (or null: train.epochs)")
     _switch(cfg.train.lora, "train.lora")
+    from spikevla_cli.vln.benchmark import resolve_path
+
+    for key in ("model.init", "data.dagger.policy"):  # a DAgger round's inputs exist before anything renders
+        value = OmegaConf.select(cfg, key)
+        if value and not resolve_path(str(value)).is_dir():
+            raise SpikevlaError(f"{key}={value}: no such directory (a vla/ dir written by spikevla finetune)")
     from transformers import SchedulerType
 
     try:
@@ -57,7 +63,7 @@ def check(cfg: DictConfig) -> None:
 def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     from accelerate import PartialState
 
-    from spikevla_cli.runtime import resolve_device
+    from spikevla_cli.runtime import dtype_of, resolve_device
     from spikevla_cli.vla import corpus
     from spikevla_cli.vla.build import apply_lora, build_tokenizer, build_vla
     from spikevla_cli.vla.train import (
@@ -81,13 +87,28 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
 
         out_dir = Path(broadcast_object_list([str(out_dir)])[0])
     train_set, eval_set = corpus.load_data(cfg.data)
-    if resume:  # the tokenizer a resumed run trained with (retraining it gives the same, but be exact)
-        from spikevla_cli.vla.tokenizer import load_tokenizer
+    init = cfg.model.get("init")
+    if init:  # continue from a finetuned VLA (a DAgger round): its weights, its tokenizer
+        from spikevla_cli.vla.model import NavilaVLA
+        from spikevla_cli.vln.benchmark import resolve_path
 
-        tok = load_tokenizer(resume, "train.resume")  # Trainer saves it into every checkpoint
+        init = resolve_path(str(init))
+
+        vla = NavilaVLA.from_pretrained(init, key="model.init", dtype=dtype_of(str(cfg.precision))).train()
+        tok = vla.tokenizer
+        for k in ("frames", "image_size"):  # the SFT cache is rendered for the config's values
+            if int(getattr(vla.meta, k)) != int(cfg.model[k]):
+                raise SpikevlaError(
+                    f"model.init={init}: its {k}={getattr(vla.meta, k)} but model.{k}={cfg.model[k]}"
+                )
     else:
-        tok = build_tokenizer(cfg.model, corpus.tokenizer_corpus(cfg.model, train_set.instructions))
-    vla = build_vla(cfg.model, tok, seed=int(cfg.seed), precision=str(cfg.precision))
+        if resume:  # the tokenizer a resumed run trained with (retraining it gives the same, but be exact)
+            from spikevla_cli.vla.tokenizer import load_tokenizer
+
+            tok = load_tokenizer(resume, "train.resume")  # Trainer saves it into every checkpoint
+        else:
+            tok = build_tokenizer(cfg.model, corpus.tokenizer_corpus(cfg.model, train_set.instructions))
+        vla = build_vla(cfg.model, tok, seed=int(cfg.seed), precision=str(cfg.precision))
     if _switch(cfg.train.lora, "train.lora"):
         vla = apply_lora(vla, cfg.train.lora_config)
     with state.main_process_first():  # rank 0 renders the cache, the others then read it
@@ -101,6 +122,7 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     n_params = sum(p.numel() for p in vla.parameters())
     tracker.log_metrics({"data/train_samples": len(train_ds), "data/train_episodes": len(train_set.episodes),
                          "data/eval_samples": len(eval_ds or []), "model/params_m": n_params / 1e6,
+                         "data/dagger_samples": getattr(train_ds, "dagger_samples", 0),
                          **{f"data/train_{k}": v for k, v in train_ds.kind_counts().items()}})  # fmt: skip
     log.info("SFT: %d samples (%s), %.2f M parameters, %d tokens per frame", len(train_ds),
              train_ds.kind_counts(), n_params / 1e6, vla.tokens_per_frame)  # fmt: skip

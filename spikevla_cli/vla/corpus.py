@@ -108,6 +108,32 @@ def tokenizer_corpus(model: DictConfig, instructions: list[str]) -> list[str]:
     )
 
 
+def _dagger_jobs(cfg: DictConfig, episodes: EpisodeSet) -> list[tuple]:
+    """``data.dagger``: (root, episodes, spec extras, policy) for the first ``episodes`` train episodes."""
+    dg = cfg.data.get("dagger")
+    if not dg or not dg.get("policy"):
+        return []
+    from spikevla_cli.vla.dagger import DaggerPolicy, fingerprint
+    from spikevla_cli.vln.benchmark import resolve_path
+
+    path = resolve_path(str(dg.policy))
+    if not Path(path).is_dir():
+        raise SpikevlaError(
+            f"data.dagger.policy={dg.policy}: no such directory (a vla/ dir of spikevla finetune)"
+        )
+    policy = DaggerPolicy(path, int(cfg.model.frames), int(cfg.model.image_size))
+    extra = {"noise": [float(dg.beta)], "max_steps": int(dg.max_steps), "dagger_policy": fingerprint(path)}
+    left, jobs = (None if dg.get("episodes") is None else int(dg.episodes)), []
+    for root, eps in episodes.groups:
+        eps = eps if left is None else eps[:left]
+        left = None if left is None else left - len(eps)
+        if eps:
+            jobs.append((root, eps, extra, policy))
+        if left == 0:
+            break
+    return jobs
+
+
 def sft_dataset(cfg: DictConfig, episodes: EpisodeSet, vla, train: bool):
     """The SFT dataset of a split; embedded episodes are rendered into the cache first (once)."""
     from spikevla_cli.vla.sft_dataset import SFTDataset
@@ -127,9 +153,13 @@ def sft_dataset(cfg: DictConfig, episodes: EpisodeSet, vla, train: bool):
                         sensor_height=float(s.position_y), width=int(s.width), height=int(s.height),
                         hfov=float(s.hfov), render=True,
                         # the oracle's planning graph exists only with the sensor on (noisy rollouts need it)
-                        shortest_path_sensor=any(float(x) > 0 for x in d.noise) if train else False)  # fmt: skip
+                        shortest_path_sensor=train and (any(float(x) > 0 for x in d.noise)
+                                                        or bool((d.get("dagger") or {}).get("policy"))))  # fmt: skip
+    jobs = [(root, eps, {}, None) for root, eps in episodes.groups]
+    if train:
+        jobs += _dagger_jobs(cfg, episodes)
     dirs, instructions, shard_group = [], [], []
-    for g, (root, eps) in enumerate(episodes.groups):
+    for g, (root, eps, extra, policy) in enumerate(jobs):
         spec = {
             "data_dir": str(root.resolve()),
             "split": str(d.split if train else d.eval_split),
@@ -140,9 +170,10 @@ def sft_dataset(cfg: DictConfig, episodes: EpisodeSet, vla, train: bool):
             "seed": int(cfg.seed),
             "max_steps": int(d.max_steps),
             "sensor": OmegaConf.to_container(s, resolve=True),
+            **extra,
         }
         shards = build_cache(eps, partial(DiscreteSim, root / "scenes", sim_cfg), Path(str(d.cache_dir)),
-                             spec, int(d.shard_episodes), bool(cfg.progress),
+                             spec, int(d.shard_episodes), bool(cfg.progress), policy=policy,
                              workers=int(d.get("render_workers") or 1))  # fmt: skip
         dirs += shards
         shard_group += [g] * len(shards)
@@ -153,6 +184,7 @@ def sft_dataset(cfg: DictConfig, episodes: EpisodeSet, vla, train: bool):
     samples["instruction"] = samples["instruction"] + offsets[np.asarray(shard_group)[samples["shard"]]]
     flat = [t for x in instructions for t in x]
     limit = None if train else d.get("eval_samples")
-    return SFTDataset(
-        frames, samples, flat, vla, int(d.stop_duplicates) if train else 1, limit, int(cfg.seed)
-    )
+    ds = SFTDataset(frames, samples, flat, vla, int(d.stop_duplicates) if train else 1, limit, int(cfg.seed))
+    dagger = np.asarray([j[3] is not None for j in jobs])[np.asarray(shard_group)[samples["shard"]]]
+    ds.dagger_samples = int(dagger[ds.index].sum())  # DAgger decision points (with their stop duplicates)
+    return ds

@@ -5,7 +5,7 @@ the label is the oracle's next primitive merged with its identical successors (2
 the look-ahead runs the oracle itself, so the label is what the oracle would do); the sample is the frame history
 up to that point. Rollouts with ``noise > 0`` execute a random one-primitive move instead of the label with that
 probability (labels stay the oracle's), so the data covers states off the oracle path (closed-loop drift).
-``policy`` replaces the random move by a model's action: a DAgger round.
+``policy(seen, episode)`` replaces the random move by a model's action: a DAgger round (vla/dagger.py).
 
 Cache layout (``<cache_dir>/<key>/``): ``shard_XXXX/{frames.u8, samples.npz, done}``, one shard per
 ``shard_episodes`` episodes; a finished shard is never rendered again, so an interrupted build resumes.
@@ -85,7 +85,7 @@ def rollout(
         samples.append((history_indices(cur, frames) + [cur], label))
         act = label
         if policy is not None and rng.random() < noise:
-            act = policy(seen)  # DAgger: the model acts, the oracle labels
+            act = policy(seen, episode)  # DAgger: the model acts, the oracle labels
         elif policy is None and rng.random() < noise:
             act = NavAction(KINDS[int(rng.integers(1, 4))], 1)
         if act.kind == "stop":
@@ -128,17 +128,19 @@ def _render_shard(sim, episodes: Sequence, shard: list, d: Path, spec: dict, s: 
 _WORKER: dict = {}  # one render worker's state (set by its initializer)
 
 
-def _worker_init(factory: Callable, episodes: Sequence, shards: list, root: Path, spec: dict) -> None:
+def _worker_init(
+    factory: Callable, episodes: Sequence, shards: list, root: Path, spec: dict, policy: Callable | None
+) -> None:
     import torch
 
     torch.set_num_threads(1)
-    _WORKER.update(sim=factory(), episodes=episodes, shards=shards, root=root, spec=spec)
+    _WORKER.update(sim=factory(), episodes=episodes, shards=shards, root=root, spec=spec, policy=policy)
 
 
 def _worker_shard(s: int) -> int:
     w = _WORKER
     return _render_shard(
-        w["sim"], w["episodes"], w["shards"][s], w["root"] / f"shard_{s:04d}", w["spec"], s, None
+        w["sim"], w["episodes"], w["shards"][s], w["root"] / f"shard_{s:04d}", w["spec"], s, w["policy"]
     )
 
 
@@ -153,7 +155,7 @@ def build_cache(
     ``workers > 1`` renders shards in that many spawned processes (``sim_factory`` must pickle, e.g. a
     ``functools.partial``; each worker has its own simulator); every shard
     is seeded by its index, so the cache is byte-identical for any number of workers. A DAgger ``policy``
-    (a model) renders in this process only.
+    must pickle too (:class:`~spikevla_cli.vla.dagger.DaggerPolicy` loads its model in each worker).
     """
     from tqdm import tqdm
 
@@ -172,12 +174,12 @@ def build_cache(
     todo = [s for s, d in enumerate(dirs) if not (d / "done").is_file()]
     bar = tqdm(total=len(jobs), disable=not progress, desc="SFT rollouts")
     bar.update(len(jobs) - sum(len(shards[s]) for s in todo))
-    if workers > 1 and policy is None and len(todo) > 1:
+    if workers > 1 and len(todo) > 1:
         import multiprocessing as mp
 
         # spawn, not fork: a forked child of a process holding an OSMesa/llvmpipe context deadlocks
         ctx = mp.get_context("spawn")
-        args = (sim_factory, episodes, shards, root, spec)
+        args = (sim_factory, episodes, shards, root, spec, policy)
         with ctx.Pool(min(int(workers), len(todo)), initializer=_worker_init, initargs=args) as pool:
             for n in pool.imap_unordered(_worker_shard, todo):
                 bar.update(n)

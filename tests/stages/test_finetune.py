@@ -48,6 +48,20 @@ def _select_parent(cfg, key: str):
     return node
 
 
+@pytest.mark.parametrize(
+    ("override", "message"),
+    [
+        ("model.init=/nonexistent/vla", "model.init=/nonexistent/vla: no such directory"),
+        ("data.dagger.policy=/nonexistent/vla", "data.dagger.policy=/nonexistent/vla: no such directory"),
+        ("data.dagger.beta=1.5", "data.dagger.beta=1.5"),
+    ],
+)
+def test_dagger_keys_fail_in_one_line(cli_overrides, capsys, override: str, message: str) -> None:
+    assert run_cli(["finetune", *SMALL, override, *cli_overrides]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1].startswith(f"spikevla finetune: error: {message}"), err[-1]
+
+
 def test_bad_input_is_one_line_through_the_cli(cli_overrides, capsys) -> None:
     assert run_cli(["finetune", "precision=bf16", "device=cpu", *cli_overrides]) == 2
     err = capsys.readouterr().err.strip().splitlines()
@@ -99,7 +113,8 @@ def test_vlnce_annotation_errors(tmp_path: Path) -> None:
 
 @pytest.mark.slow
 def test_smoke_run_then_resume_with_the_same_step_counter(cli_overrides, tmp_path: Path, mlflow_uri) -> None:
-    assert run_cli(["finetune", "train.max_steps=4", "train.save_steps=2", *SMALL, *cli_overrides]) == 0
+    assert run_cli(["finetune", "train.max_steps=4", "train.save_steps=2", "train.log_steps=2", *SMALL,
+                    *cli_overrides]) == 0  # fmt: skip
     run = tmp_path / "run"
     assert (run / "vla" / "vla.json").is_file() and (run / "checkpoints" / "checkpoint-4").is_dir()
     client = MlflowClient(mlflow_uri)
@@ -125,6 +140,35 @@ def test_smoke_run_then_resume_with_the_same_step_counter(cli_overrides, tmp_pat
         )
     ]
     assert steps == [6]
+
+
+@pytest.mark.slow
+def test_a_dagger_round_starts_from_the_policy_and_adds_its_rollouts(
+    cli_overrides, tmp_path, mlflow_uri
+) -> None:
+    """Round 0 (oracle data) -> round 1 with model.init = data.dagger.policy = round 0's vla/."""
+    assert run_cli(["finetune", "train.max_steps=2", *SMALL, *cli_overrides]) == 0
+    vla = tmp_path / "run" / "vla"
+    over = [o.replace("/run", "/run2") for o in cli_overrides]
+    dagger = [
+        f"model.init={vla}",
+        f"data.dagger.policy={vla}",
+        "data.dagger.episodes=1",
+        "data.dagger.max_steps=20",
+    ]
+    assert run_cli(["finetune", "train.max_steps=2", *SMALL, *dagger, *over]) == 0
+    client = MlflowClient(mlflow_uri)
+    r0, r1 = client.search_runs([client.get_experiment_by_name("spikevla-finetune").experiment_id],
+                                order_by=["start_time ASC"])  # fmt: skip
+    assert r0.data.metrics["data/dagger_samples"] == 0 and r1.data.metrics["data/dagger_samples"] > 0
+    assert (
+        r1.data.metrics["data/train_samples"]
+        == r0.data.metrics["data/train_samples"] + r1.data.metrics["data/dagger_samples"]
+    )
+    # the round starts from round 0's weights: its tokenizer is round 0's, not a new one
+    assert (tmp_path / "run2" / "vla" / "tokenizer" / "tokenizer.json").read_text() == (
+        vla / "tokenizer" / "tokenizer.json"
+    ).read_text()
 
 
 @pytest.mark.slow

@@ -14,6 +14,11 @@ max_steps: 500                # primitive steps per rollout (VLN-CE MAX_EPISODE_
 cache_dir: ~/.cache/spikevla/vla_sft   # rendered frames + samples, keyed by everything above
 shard_episodes: 250           # rollouts per cache shard (an interrupted build resumes at the shard)
 render_workers: 2             # processes rendering shards (same cache for any count; not part of the cache key)
+dagger:                       # DAgger round (vla/dagger.py): a trained VLA drives, the oracle labels every state
+  policy: null                # a vla/ dir of an earlier finetune run (use model.init= the same dir); null: no round
+  episodes: 1000              # first N train episodes rolled out by the policy (one rollout each)
+  beta: 0.5                   # P(the policy's action is executed) per decision point; else the oracle's
+  max_steps: 200              # primitive steps per DAgger rollout (a stuck policy would burn VLN-CE's 500)
 sensor:                       # conf/benchmark/embedded.yaml task (VLN-CE R2R), rendered smaller:
   width: 96                   # 96 px resized to 64 differs from 224 px resized to 64 by 0.5/255 mean |dpx|
   height: 96                  # (docs/vla.md) at a quarter of the render time

@@ -7,6 +7,7 @@ select_layer: -2              # NaVILA mm_vision_select_layer -2
 max_new_tokens: 32            # NaVILA eval max_new_tokens
 prompt: null                  # null: NaVILA's navigation prompt
 projector_path: null          # a projector.safetensors (e.g. from a VILA pre-training stage); null: random init
+init: null                    # a vla/ dir of spikevla finetune: start from its weights and tokenizer (DAgger rounds)
 tokenizer: {}
 vision:
   name_or_path: google/siglip-so400m-patch14-384   # NaVILA's tower (27 x 27 patches -> 196 tokens per frame)

@@ -7,6 +7,7 @@ select_layer: -1              # vision hidden state fed to the projector (NaVILA
 max_new_tokens: 16            # greedy answer budget
 prompt: null                  # null: NaVILA's navigation prompt (spikevla_cli/vla/prompt.py)
 projector_path: null
+init: null                    # a vla/ dir of spikevla finetune: start from its weights and tokenizer (DAgger rounds)
 tokenizer:                    # BPE trained on the SFT instructions + prompt + action sentences
   vocab_size: 2048
   max_token_length: 24        # merges may span words up to this many characters (short sequences on CPU)
