@@ -209,8 +209,9 @@ def run_case(stage: str, args: str, key: str, tmp: Path, files: BadFiles, capsys
     files.capsys = capsys
     base = [_expand(a, tmp, files) for a in SPEC["base"][stage]]
     text = _expand(args, tmp, files)
-    capsys.readouterr()  # output of a fixture run made on first use is not this case's
-    shutil.copy(files.empty_store(), tmp / "mlruns.db")  # each case its own store, migrated once (CPU)
+    store = files.empty_store()  # made on first use: MLflow logs its migration to stderr
+    capsys.readouterr()  # output of fixtures made on first use (the store, a finetune run) is not this case's
+    shutil.copy(store, tmp / "mlruns.db")  # each case its own store, migrated once (CPU)
     argv = [*stage.split(), *base, f"tracking.uri=sqlite:///{tmp / 'mlruns.db'}",
             f"hydra.run.dir={tmp / 'run'}", f"hydra.sweep.dir={tmp / 'sweep'}", *shlex.split(text)]  # fmt: skip
     try:

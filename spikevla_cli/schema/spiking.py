@@ -11,7 +11,18 @@ from typing import Annotated, Literal
 
 from pydantic import Field, Strict
 
-from spikevla_cli.schema.fields import Bool, Float, Name, NonNegFloat, PosInt, Prob, Section
+from spikevla_cli.schema.fields import (
+    Bool,
+    Float,
+    Int,
+    Name,
+    NonNegFloat,
+    PosFloat,
+    PosInt,
+    Prob,
+    Section,
+    Text,
+)
 
 
 class SpikeL(Section):
@@ -29,6 +40,26 @@ class SpikeL(Section):
     salient_weight_fraction: Annotated[Prob, Field(lt=1)] = None
     damp: Annotated[Prob, Field(lt=1)] = None
     spike_lm_head: Bool = None
+
+
+class AgentSpikeL(SpikeL):
+    """``agent.spike_l``: its ``timesteps`` is ``${..timesteps}``, so a bad T is named as ``agent.timesteps``."""
+
+    timesteps: Int = None  # positive: checked at agent.timesteps (equal to it: vla/spiking.py settings)
+
+
+class SpikeV(Section):
+    """``agent.spike_v``: overrides of Spike-V's conversion keys (snn.* and calibration.* of ``spikevla convert``;
+    unknown keys are refused with the known ones by vla/spiking.py)."""
+
+    num_levels: PosInt = None
+    threshold_scale: PosFloat = None
+    percentile: Annotated[PosFloat, Field(le=100)] = None
+    granularity: Literal["per_channel", "per_tensor"] = None
+    max_samples: PosInt = None
+    product_mode: Literal["telescoped", "expand"] = None
+    quantizer: Literal["mt", "identity"] = None
+    allow_unconverted: list[Text] = None
 
 
 class VlaCalibration(Section):

@@ -171,7 +171,7 @@ class VlaModel(Section):
     def _consistent(self) -> VlaModel:
         if self.prompt is not None and (self.prompt.count("<image>") != 1 or "{history}" not in self.prompt
                                         or "{instruction}" not in self.prompt):  # fmt: skip
-            raise ValueError("needs {history}, one <image> (the current frame) and {instruction}")
+            raise KeyedError("prompt", "needs {history}, one <image> (the current frame) and {instruction}")
         built = self.vision is not None and self.vision.config is not None and not self.vision.name_or_path
         patch = self.vision.config.patch_size if built else None
         if patch and self.image_size and patch > self.image_size:

@@ -26,7 +26,7 @@ from spikevla_cli.schema.fields import (
     Text,
 )
 from spikevla_cli.schema.registry import register
-from spikevla_cli.schema.spiking import Quant, SpikeL, VlaCalibration, VlaModule
+from spikevla_cli.schema.spiking import AgentSpikeL, Quant, SpikeV, VlaCalibration, VlaModule
 
 
 class Rgb(Section):
@@ -122,8 +122,8 @@ class Agent(Section):
     spiking: Bool = None
     modules: list[VlaModule] = None
     timesteps: PosInt = None
-    spike_l: SpikeL = None
-    spike_v: dict = None  # Spike-V ConversionConfig overrides, checked by vla/spiking.py (names the key)
+    spike_l: AgentSpikeL = None
+    spike_v: SpikeV = None  # Spike-V ConversionConfig overrides (unknown keys: vla/spiking.py names them)
     quant: Quant | None = None
     calibration: VlaCalibration = None
 
@@ -165,3 +165,19 @@ class EvalVlnConfig(StageConfig):
     agent: Agent = None
     metrics: Metrics = None
     eval: Eval = None
+
+    @model_validator(mode="after")
+    def _vla_inputs(self) -> EvalVlnConfig:
+        """agent=vla reads the camera and calibrates on another split: refused here, before the VLA loads."""
+        a = self.agent
+        if a is None or a.name != "vla":
+            return self
+        if self.backend is not None and self.backend.render is False:
+            raise KeyedError(
+                "backend.render", "agent=vla reads the egocentric rgb frames (set backend.render=true)"
+            )
+        calibrates = a.spiking or a.quant == "int4_gptq"  # Spike-V/Spike-L thresholds, GPTQ Hessians
+        cal, split = a.calibration, self.benchmark.split if self.benchmark is not None else None
+        if calibrates and cal is not None and not cal.annotations and split and cal.split == split:
+            raise KeyedError("agent.calibration.split", f"must differ from the evaluated split {split}")
+        return self

@@ -120,7 +120,9 @@ def settings(
     known = set(ConversionConfig.__dataclass_fields__) - {"timesteps"}
     unknown = sorted(set(sv_keys) - known)
     if unknown:
-        raise SpikevlaError(f"agent.spike_v.{unknown[0]}: unknown key; known: {', '.join(sorted(known))}")
+        raise SpikevlaError(
+            f"agent.spike_v.{unknown[0]}={sv_keys[unknown[0]]}: unknown key; known: {', '.join(sorted(known))}"
+        )
     sv = _prefixed(lambda: ConversionConfig(**sv_keys, timesteps=timesteps).validate(), "agent.spike_v")
     cal = dict(calibration or {})
     for k in ("episodes", "samples_per_episode", "image_px", "batch_size"):

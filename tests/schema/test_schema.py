@@ -133,6 +133,7 @@ def test_finetune_defaults_validate_and_bad_values_name_their_key() -> None:
         ("train.batch_size=abc", "train.batch_size=abc: expected an integer"),
         ("precision=fp16", "precision=fp16"),
         ("train.lora_config.dropout=1.5", "train.lora_config.dropout=1.5: must be <= 1"),
+        ("model.prompt=no_placeholders", "model.prompt=no_placeholders: needs {history}"),  # not model={...}
     ]:
         with pytest.raises(SpikevlaError) as err:
             validate("finetune", _compose_finetune([override]))
@@ -148,3 +149,22 @@ def test_report_bad_values_name_their_key() -> None:
         with pytest.raises(SpikevlaError) as err:
             validate("report", _compose("report", [override]))
         assert str(err.value).startswith(message), (override, str(err.value))
+
+
+def test_vla_agent_cross_key_rules_name_their_key() -> None:
+    """agent=vla needs rgb frames and calibrates on another split than it is evaluated on (before it loads)."""
+    for overrides, message in [
+        (["agent=vla", "backend.render=false"], "backend.render=false: agent=vla reads the egocentric rgb"),
+        (["agent=vla", "agent.spiking=true", "agent.calibration.split=val_unseen"],
+         "agent.calibration.split=val_unseen: must differ from the evaluated split val_unseen"),
+        (["agent=vla", "agent.quant=int4_gptq", "benchmark.split=val_seen", "agent.calibration.split=val_seen"],
+         "agent.calibration.split=val_seen: must differ"),
+        (["agent=vla", "agent.timesteps=0"], "agent.timesteps=0: must be > 0"),  # not agent.spike_l.timesteps
+        (["agent=vla", "+agent.spike_v.percentile=abc"], "agent.spike_v.percentile=abc: expected a number"),
+    ]:  # fmt: skip
+        with pytest.raises(SpikevlaError) as err:
+            validate("eval_vln", _compose("eval_vln", overrides))
+        assert str(err.value).startswith(message), (overrides, str(err.value))
+    # the ANN VLA does not calibrate; a blind agent does not need frames
+    validate("eval_vln", _compose("eval_vln", ["agent=vla", "agent.calibration.split=val_unseen"]))
+    validate("eval_vln", _compose("eval_vln", ["agent=forward", "backend.render=false"]))
