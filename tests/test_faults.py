@@ -163,13 +163,20 @@ def _checkpoints(ckpt_dir: Path) -> int:
 
 
 def _logged_iterations(uri: str, run_id: str) -> set[int]:
-    return {m.step for m in MlflowClient(uri).get_metric_history(run_id, "train/loss/value")}
+    return set(_losses(uri, run_id))
+
+
+def _losses(uri: str, run_id: str) -> dict[int, float]:
+    """{iteration: value loss} logged by a train-policy run (step = the global iteration, across resumes)."""
+    return {m.step: m.value for m in MlflowClient(uri).get_metric_history(run_id, "train/loss/value")}
 
 
 @pytest.mark.slow
 def test_train_policy_survives_random_kills(tmp_path: Path, rng: random.Random) -> None:
     uri = f"sqlite:///{tmp_path / 'mlruns.db'}"
     _timed([*TRAIN, f"train.iterations={ITERATIONS}"], uri, tmp_path / "ref")
+    (ref_run,) = _runs(uri)
+    ref_loss = _losses(uri, ref_run.info.run_id)
     run_dir, kills, done = tmp_path / "faulty", [], 0  # done: iterations kept in the newest checkpoint
     for i in range(KILLS):
         if done >= ITERATIONS:
@@ -201,7 +208,12 @@ def test_train_policy_survives_random_kills(tmp_path: Path, rng: random.Random) 
         assert code == 0, err[-2000:]
     final = torch.load(run_dir / "checkpoints" / "last.pt", weights_only=True)
     runs = _runs(uri)
+    # reported, not asserted: rsl_rl resets the envs on resume (env state and RNG are not in a checkpoint), so
+    # the iterations after a resume are new samples, not a replay of the uninterrupted run's
+    diffs = [abs(v - ref_loss[it]) for r in runs if r.info.run_id != ref_run.info.run_id
+             for it, v in _losses(uri, r.info.run_id).items() if it in ref_loss]  # fmt: skip
     figures = {"kills": kills, "iterations": ITERATIONS, "final_iter": int(final["iter"]),
+               "loss_max_abs_diff_vs_uninterrupted": max(diffs, default=None),
                "max_lost": max((k["lost"] for k in kills), default=0), "save_interval": 1,
                "runs": {s: sum(r.info.status == s for r in runs) for s in ("FINISHED", "KILLED", "FAILED", "RUNNING")}}  # fmt: skip
     _report("train_policy", figures)
@@ -211,14 +223,14 @@ def test_train_policy_survives_random_kills(tmp_path: Path, rng: random.Random) 
 
 
 def _ft_args(cache: Path, *extra: str) -> list[str]:
-    """A tiny SFT (4 episodes, ground-truth replays, 6 steps, a checkpoint every step), cache shared by all runs."""
+    """A tiny SFT (4 episodes, ground-truth replays, 9 steps, a checkpoint every step), cache shared by all runs."""
     return ["finetune", "data.episodes=4", "data.eval_episodes=0", "data.noise=[0.0]", "data.render_workers=1",
             f"data.cache_dir={cache}", f"train.max_steps={FT_STEPS}", "train.save_steps=1", "train.log_steps=1",
             "train.batch_size=2", "train.save_every_s=null", "progress=false", "log_checkpoint_artifact=false",
             *extra]  # fmt: skip
 
 
-FT_STEPS = 6
+FT_STEPS = 9  # three kills of 1-2 checkpoints each (+ the step a handler finishes) before the last
 
 
 def _ft_checkpoints(run_dir: Path) -> dict[int, int]:
@@ -239,10 +251,10 @@ def _ft_losses(uri: str, run_id: str) -> dict[int, float]:
 
 
 @pytest.mark.slow
-def test_finetune_survives_sigterm_and_kill9(tmp_path: Path, rng: random.Random) -> None:
-    """SIGTERM mid-SFT: checkpoint, run KILLED, exit 143, ``train.resume=<run dir>`` continues at the same global
-    step; kill -9 mid-SFT: the next run ends the stale run KILLED and resumes from the last checkpoint; the SFT
-    then finishes at train.max_steps with the same losses as an uninterrupted run."""
+def test_finetune_survives_sigterm_sigint_and_kill9(tmp_path: Path, rng: random.Random) -> None:
+    """SIGTERM / SIGINT mid-SFT: checkpoint, run KILLED, exit 143 / 130, ``train.resume=<run dir>`` continues at
+    the same global step; kill -9 mid-SFT: the next run ends the stale run KILLED and resumes from the last
+    checkpoint; the SFT then finishes at train.max_steps with the same losses as an uninterrupted run."""
     uri, cache = f"sqlite:///{tmp_path / 'mlruns.db'}", tmp_path / "cache"
     _timed(_ft_args(cache), uri, tmp_path / "ref")  # renders the cache once
     (ref_run,) = _runs(uri)
@@ -253,7 +265,7 @@ def test_finetune_survives_sigterm_and_kill9(tmp_path: Path, rng: random.Random)
     def newest() -> int:
         return max(_ft_checkpoints(run_dir), default=0)
 
-    for signum in (signal.SIGTERM, signal.SIGKILL):
+    for signum in (signal.SIGTERM, signal.SIGINT, signal.SIGKILL):
         start = newest()
         target, delay = start + rng.randint(1, 2), rng.uniform(0.0, 0.3)
         known = {r.info.run_id for r in _runs(uri)}
@@ -267,7 +279,7 @@ def test_finetune_survives_sigterm_and_kill9(tmp_path: Path, rng: random.Random)
         kills.append({"signal": signal.Signals(signum).name, "after_checkpoint": target, "delay_s": round(delay, 2),
                       "exit": code, "status": new.info.status, "trained_to": trained, "checkpoint": newest(),
                       "lost_steps": trained - newest()})  # fmt: skip
-        if signum == signal.SIGTERM:  # the handler's checkpoint is the step it stopped at: nothing lost
+        if signum != signal.SIGKILL:  # the handler's checkpoint is the step it stopped at: nothing lost
             assert new.info.status == "KILLED" and newest() == trained and newest() < FT_STEPS, kills
         resume = [f"train.resume={run_dir}"]
     known = {r.info.run_id for r in _runs(uri)}
@@ -283,5 +295,7 @@ def test_finetune_survives_sigterm_and_kill9(tmp_path: Path, rng: random.Random)
     assert min(losses) - 1 == kills[-1]["checkpoint"], figures  # resumed at the kill -9 run's last checkpoint
     assert newest() == FT_STEPS and last.info.status == "FINISHED", figures
     assert figures["max_lost_steps"] <= 1 and figures["runs"]["RUNNING"] == 0, figures
-    assert figures["runs"]["KILLED"] == 2, figures  # SIGTERM's own, and the kill -9 run ended by the rerun
+    assert figures["runs"]["KILLED"] == 3, (
+        figures
+    )  # SIGTERM's, SIGINT's, and the kill -9 run ended by the rerun
     assert figures["max_loss_diff_vs_uninterrupted"] < 1e-4, figures

@@ -164,3 +164,19 @@ def test_shipped_checkpoints_meet_the_issue_targets(policy, cli_overrides, mlflo
     if policy == "spike_a":
         assert m["lin_vel_error"] <= 0.35 and m["ang_vel_error"] <= 0.35
         assert m["energy_uj"] < 24064 * 4.6e-6  # the same-size ANN actor: 24,064 MACs
+
+
+def test_shipped_spike_a_meets_the_targets_on_a_short_case(cli_overrides, mlflow_uri):
+    """Fast counterpart of the slow headline test: the shipped Spike-A on 2 envs x 2 s tracks its commands
+    within 0.35 and spends less than the dense MACs of the shipped same-size ANN (48->128->128->12), counted
+    from that checkpoint's weight shapes and priced from conf/energy/paper.yaml (not a constant here)."""
+    args = ["eval", "go2", f"checkpoint={REPO / 'data' / 'checkpoints' / 'spike_a_go2_flat.pt'}", "eval.episodes=2",
+            "eval.num_envs=2", "eval.video=false", "eval.env_overrides={episode_length_s:2.0}", *cli_overrides]  # fmt: skip
+    assert run_cli(args) == 0
+    m, _ = _metrics(mlflow_uri)
+    assert m["lin_vel_error"] <= 0.35 and m["ang_vel_error"] <= 0.35
+    assert m["lin_vel_error"] < m["standing_lin_vel_error"] and m["fall_rate"] == 0
+    ann = torch.load(REPO / "data" / "checkpoints" / "ann_go2_flat.pt", weights_only=True)["actor_state_dict"]
+    macs = sum(w.numel() for k, w in ann.items() if k.endswith("weight") and w.dim() == 2)
+    e_mac_pj = yaml.safe_load((REPO / "conf" / "energy" / "paper.yaml").read_text())["e_mac_pj"]
+    assert macs == 48 * 128 + 128 * 128 + 128 * 12 and m["energy_uj"] < macs * e_mac_pj * 1e-6

@@ -29,6 +29,10 @@ STAGES = {
     "eval embedded": (["eval", "embedded", *VLN], "spikevla_cli.stages.eval_vln.evaluate", "spikevla-eval-vln"),
     "eval r2r": (["eval", "r2r", *VLN, "benchmark.data_dir=data/vln/embedded", "benchmark.scenes_dir=data/vln/embedded/scenes"],
                  "spikevla_cli.stages.eval_vln.evaluate", "spikevla-eval-vln"),
+    "eval go2": (["eval", "go2", "checkpoint=data/checkpoints/ann_go2_flat.pt", "eval.episodes=1", "eval.num_envs=1",
+                  "eval.video=false", "eval.env_overrides={episode_length_s:0.1}"],
+                 "spikevla_cli.stages.eval_go2.run_episodes", "spikevla-eval-go2"),
+    "report": (["report", "report.plots=false"], "spikevla_cli.stages.report.collect", "spikevla-report"),
 }  # fmt: skip
 
 
@@ -54,8 +58,11 @@ def _signal_inside(target: str, signum: int, monkeypatch) -> list[str]:
 
 @pytest.mark.parametrize(
     ("stage", "signum"),
-    [(s, signal.SIGTERM) for s in STAGES] + [("convert", signal.SIGINT)],
-    ids=[f"{s}-SIGTERM" for s in STAGES] + ["convert-SIGINT"],
+    [
+        pytest.param(s, signal.SIGTERM, id=f"{s}-SIGTERM", marks=[pytest.mark.go2] * (s == "eval go2"))
+        for s in STAGES
+    ]
+    + [pytest.param("convert", signal.SIGINT, id="convert-SIGINT")],
 )
 def test_a_signal_inside_a_stage_kills_its_run(
     stage, signum, cli_overrides, mlflow_uri, monkeypatch, capsys
