@@ -60,7 +60,7 @@ def shipped():
         ),
         ({"spiking": True, "spike_l": {"salient_fraction": 1.5}}, "agent.spike_l.salient_fraction=1.5"),
         ({"spiking": True, "spike_v": {"percentile": 0}}, "agent.spike_v.percentile=0"),
-        ({"spiking": True, "spike_v": {"levels": 3}}, "agent.spike_v.levels: unknown key"),
+        ({"spiking": True, "spike_v": {"levels": 3}}, "agent.spike_v.levels=3: unknown key"),
         ({"spiking": True, "modules": []}, r"agent.modules=\[\]: name at least one"),
         ({"calibration": {"episodes": 0}}, "agent.calibration.episodes=0"),
     ],
