@@ -128,10 +128,8 @@ def test_smoke_run_then_resume_with_the_same_step_counter(cli_overrides, tmp_pat
     state = json.loads(
         (tmp_path / "run2" / "checkpoints" / "checkpoint-6" / "trainer_state.json").read_text()
     )
-    assert state["global_step"] == 6 and [h["step"] for h in state["log_history"] if "loss" in h][:1] in (
-        [],
-        [10],
-    )
+    # the resumed state carries the first run's log (steps 2, 4) and continues it on the same counter (6)
+    assert state["global_step"] == 6 and [h["step"] for h in state["log_history"] if "loss" in h] == [2, 4, 6]
     steps = [
         m.step
         for m in client.get_metric_history(
