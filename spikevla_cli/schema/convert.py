@@ -7,19 +7,26 @@ from typing import Annotated, Any, Literal
 from pydantic import AfterValidator, Field, field_validator, model_validator
 
 from spikevla_cli.schema.common import StageConfig
-from spikevla_cli.schema.fields import Bool, Fraction, KeyedError, Name, PosFloat, PosInt, Prob, Section, Text
+from spikevla_cli.schema.fields import (
+    Bool,
+    Fraction,
+    KeyedError,
+    Name,
+    PosFloat,
+    PosInt,
+    Prob,
+    Section,
+    Text,
+    TransformerSizes,
+)
 from spikevla_cli.schema.registry import register
 from spikevla_cli.schema.spiking import SpikeL
 from spikevla_cli.schema.vln import Agent
 
 
-class TowerConfig(Section):
+class TowerConfig(TransformerSizes):
     """``model.config``: the transformers config a tiny tower is built from (sizes must be positive)."""
 
-    hidden_size: PosInt = None
-    intermediate_size: PosInt = None
-    num_hidden_layers: PosInt = None
-    num_attention_heads: PosInt = None
     image_size: PosInt = None
     patch_size: PosInt = None
     num_channels: PosInt = None
@@ -29,11 +36,7 @@ class TowerConfig(Section):
     vision_use_head: Bool = None
 
     @model_validator(mode="after")
-    def _divisible(self) -> TowerConfig:
-        if self.hidden_size and self.num_attention_heads and self.hidden_size % self.num_attention_heads:
-            raise KeyedError(
-                "hidden_size", f"not divisible by num_attention_heads={self.num_attention_heads}"
-            )
+    def _patch_fits(self) -> TowerConfig:
         if self.image_size and self.patch_size and self.patch_size > self.image_size:
             raise KeyedError("patch_size", f"larger than image_size={self.image_size}")
         return self

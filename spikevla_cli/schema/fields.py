@@ -10,7 +10,7 @@ from __future__ import annotations
 import re
 from typing import Annotated, Any
 
-from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, Strict
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, Strict, model_validator
 
 
 class KeyedError(ValueError):
@@ -36,6 +36,23 @@ NonNegFloat = Annotated[float, Strict(), Field(ge=0, allow_inf_nan=False)]
 Fraction = Annotated[float, Strict(), Field(gt=0, le=1, allow_inf_nan=False)]  # (0, 1]
 Prob = Annotated[float, Strict(), Field(ge=0, le=1, allow_inf_nan=False)]  # [0, 1]
 Bool = Annotated[bool, Strict()]
+
+
+class TransformerSizes(Section):
+    """The sizes every transformers config has (SiglipVisionConfig, LlamaConfig): positive, and the width must
+    split evenly over the attention heads."""
+
+    hidden_size: PosInt = None
+    intermediate_size: PosInt = None
+    num_hidden_layers: PosInt = None
+    num_attention_heads: PosInt = None
+
+    @model_validator(mode="after")
+    def _heads_divide_width(self) -> TransformerSizes:
+        heads = self.num_attention_heads
+        if self.hidden_size and heads and self.hidden_size % heads:
+            raise KeyedError("hidden_size", f"not divisible by num_attention_heads={heads}")
+        return self
 
 
 def _name(v: Any) -> Any:

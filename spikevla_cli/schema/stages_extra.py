@@ -24,6 +24,7 @@ from spikevla_cli.schema.fields import (
     Prob,
     Section,
     Text,
+    TransformerSizes,
 )
 from spikevla_cli.schema.registry import register
 
@@ -96,44 +97,26 @@ class FinetuneData(Section):
     eval_file: Name | None = None
 
 
-class VisionConfig(Section):
+class VisionConfig(TransformerSizes):
     """``model.vision.config``: a SiglipVisionConfig (the tiny tower is built from it)."""
 
-    hidden_size: PosInt = None
-    intermediate_size: PosInt = None
-    num_hidden_layers: PosInt = None
-    num_attention_heads: PosInt = None
     patch_size: PosInt = None
     layer_norm_eps: PosFloat = None
     hidden_act: Literal["gelu", "gelu_pytorch_tanh", "gelu_new", "relu", "silu", "quick_gelu"] = None
     vision_use_head: Bool = None
 
-    @model_validator(mode="after")
-    def _heads(self) -> VisionConfig:
-        if self.hidden_size and self.num_attention_heads and self.hidden_size % self.num_attention_heads:
-            raise KeyedError(
-                "hidden_size", f"not divisible by num_attention_heads={self.num_attention_heads}"
-            )
-        return self
 
-
-class LlmConfig(Section):
+class LlmConfig(TransformerSizes):
     """``model.llm.config``: a LlamaConfig (vocabulary and special ids come from the tokenizer)."""
 
-    hidden_size: PosInt = None
-    intermediate_size: PosInt = None
-    num_hidden_layers: PosInt = None
-    num_attention_heads: PosInt = None
     num_key_value_heads: PosInt = None
     max_position_embeddings: PosInt = None
     rms_norm_eps: PosFloat = None
     tie_word_embeddings: Bool = None
 
     @model_validator(mode="after")
-    def _heads(self) -> LlmConfig:
+    def _kv_heads_divide(self) -> LlmConfig:
         heads, kv = self.num_attention_heads, self.num_key_value_heads
-        if self.hidden_size and heads and self.hidden_size % heads:
-            raise KeyedError("hidden_size", f"not divisible by num_attention_heads={heads}")
         if heads and kv and heads % kv:
             raise KeyedError("num_key_value_heads", f"does not divide num_attention_heads={heads}")
         return self
