@@ -19,7 +19,7 @@ import time
 from pathlib import Path
 
 import torch
-from omegaconf import OmegaConf
+from omegaconf import DictConfig, OmegaConf
 
 from spikevla_cli.models import images
 from spikevla_cli.models.vision import build_vision_model, image_size_of, model_inputs
@@ -27,6 +27,23 @@ from spikevla_cli.snn.alloc import keep_freed_memory
 from spikevla_cli.snn.converter import ConversionConfig, convert
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
+
+
+def embedded_tower(n_eval: int) -> tuple[torch.nn.Module, list[dict], dict, DictConfig]:
+    """The embedded default tower (conf/model/tiny_siglip.yaml, seed 0), its calibration batches and a batch of
+    ``n_eval`` evaluation photographs as model inputs, as ``spikevla convert`` makes them; also the model config.
+    Shared with scripts/compare_product_modes.py."""
+    model_cfg = OmegaConf.load(CONF / "model" / "tiny_siglip.yaml")
+    data_cfg = OmegaConf.load(CONF / "data" / "embedded.yaml")
+    cal_cfg = OmegaConf.load(CONF / "calibration" / "default.yaml")
+    ann = build_vision_model(model_cfg, seed=0)
+    size = image_size_of(ann)
+    cal = images.embedded_split(
+        data_cfg.calibration_photos, cal_cfg.num_images, size, data_cfg.crop_scale, 0, "n"
+    )
+    ev = images.embedded_split(data_cfg.eval_photos, n_eval, size, data_cfg.crop_scale, 1, "n")
+    batches = [model_inputs(ann, b) for b in cal.split(cal_cfg.batch_size)]
+    return ann, batches, model_inputs(ann, ev), model_cfg
 
 
 def main() -> None:
@@ -42,20 +59,11 @@ def main() -> None:
     torch.set_num_threads(args.threads)
     tuned = False if args.default_malloc else keep_freed_memory()  # as `spikevla convert` does
 
-    model_cfg = OmegaConf.load(CONF / "model" / "tiny_siglip.yaml")
-    data_cfg = OmegaConf.load(CONF / "data" / "embedded.yaml")
-    cal_cfg = OmegaConf.load(CONF / "calibration" / "default.yaml")
-    ann = build_vision_model(model_cfg, seed=0)
-    size = image_size_of(ann)
-    cal = images.embedded_split(
-        data_cfg.calibration_photos, cal_cfg.num_images, size, data_cfg.crop_scale, 0, "n"
-    )
-    ev = images.embedded_split(data_cfg.eval_photos, args.batch, size, data_cfg.crop_scale, 1, "n")
+    ann, batches, x, model_cfg = embedded_tower(args.batch)
     cfg = ConversionConfig(timesteps=args.timesteps, product_mode=args.product_mode)
     t0 = time.perf_counter()
-    snn = convert(ann, [model_inputs(ann, b) for b in cal.split(cal_cfg.batch_size)], cfg, progress=False)
+    snn = convert(ann, batches, cfg, progress=False)
     calib_s = time.perf_counter() - t0
-    x = model_inputs(ann, ev)
 
     def timed(fn) -> float:
         t = time.perf_counter()

@@ -10,36 +10,20 @@ alone on random operands (the two formulas agree up to float rounding there).
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import torch
-from omegaconf import OmegaConf
+from bench_convert import embedded_tower  # scripts/ is on sys.path when a script is run
 
-from spikevla_cli.models import images
-from spikevla_cli.models.vision import build_vision_model, image_size_of, model_inputs
 from spikevla_cli.snn.converter import ConversionConfig, convert
 from spikevla_cli.snn.graded import product_wire
-
-CONF = Path(__file__).resolve().parents[1] / "conf"
 
 
 def main() -> None:
     torch.set_num_threads(1)
-    model_cfg = OmegaConf.load(CONF / "model" / "tiny_siglip.yaml")
-    data_cfg = OmegaConf.load(CONF / "data" / "embedded.yaml")
-    cal_cfg = OmegaConf.load(CONF / "calibration" / "default.yaml")
-    ann = build_vision_model(model_cfg, seed=0)
-    size = image_size_of(ann)
-    cal = images.embedded_split(
-        data_cfg.calibration_photos, cal_cfg.num_images, size, data_cfg.crop_scale, 0, "n"
-    )
-    ev = images.embedded_split(data_cfg.eval_photos, 8, size, data_cfg.crop_scale, 1, "n")
-    x = model_inputs(ann, ev)
+    ann, batches, x, _ = embedded_tower(8)
     with torch.no_grad():
         ref = ann(**x).last_hidden_state
     outs = {}
     for mode in ("telescoped", "expand"):
-        batches = [model_inputs(ann, b) for b in cal.split(cal_cfg.batch_size)]
         snn = convert(ann, batches, ConversionConfig(timesteps=16, product_mode=mode), progress=False)
         sim = snn.simulate(**x, timesteps=16)
         outs[mode] = {t: sim.decoded(t).last_hidden_state for t in (4, 8, 16)}
