@@ -39,12 +39,15 @@ def test_shipped_defaults_validate(config: str) -> None:
 
 @pytest.mark.parametrize("experiment", EXPERIMENTS)
 def test_every_experiment_preset_validates(experiment: str) -> None:
+    composed = []
     for config in PRIMARY:
         try:
             cfg = _compose(config, [f"experiment={experiment}"])
-        except HydraException:
+        except HydraException:  # a preset is written for one stage's config tree
             continue
         validate(config, cfg)
+        composed.append(config)
+    assert composed, f"experiment={experiment} composes with no primary config ({', '.join(PRIMARY)})"
 
 
 @pytest.mark.parametrize(
