@@ -12,13 +12,14 @@ from __future__ import annotations
 import csv
 import logging
 import os
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
 import torch
 from omegaconf import DictConfig, OmegaConf
 
-from spikevla_cli.energy import ann_energy, dense_macs, estimate, memory_mb
+from spikevla_cli.energy import CostPreset, ann_energy, dense_macs, estimate, memory_mb
 from spikevla_cli.envs.evaluation import EpisodeStats, SpikeCounter, run_episodes
 from spikevla_cli.envs.go2_velocity import Go2VelocityEnv
 from spikevla_cli.errors import SpikevlaError
@@ -63,7 +64,12 @@ def env_config(meta: dict, overrides: dict | None, path: str) -> dict:
     return merged
 
 
-def actor_energy(actor: torch.nn.Module, counter: SpikeCounter | None, env: Go2VelocityEnv, preset) -> dict:
+def actor_energy(
+    actor: torch.nn.Module,
+    counter: SpikeCounter | None,
+    env: Go2VelocityEnv,
+    preset: str | Mapping | CostPreset,
+) -> dict:
     """Energy/ACE per inference (one control step) and memory of the actor network (not the critic).
 
     Spike-A: every op of :meth:`SpikeCounter.ops` (encoder, SOPs, biases, readout MACs; neuron state updates

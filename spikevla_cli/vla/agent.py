@@ -13,13 +13,19 @@ SpikeVLA (Spike-V tower and/or Spike-L LLM, ``agent.modules``), ``agent.quant`` 
 from __future__ import annotations
 
 import logging
+from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import torch
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vla.actions import STOP, parse_action
 from spikevla_cli.vla.prompt import build_ids, history_indices
+
+if TYPE_CHECKING:
+    from spikevla_cli.vla.actions import NavAction
+    from spikevla_cli.vln.dataset import VLNEpisode
 
 log = logging.getLogger(__name__)
 
@@ -31,9 +37,10 @@ class VLAAgent:
     name = "vla"
 
     def __init__(self, checkpoint: str, device: str = "cpu", spiking: bool = False, instructions: str = "own",
-                 split: str = "val_unseen", torch_threads: int | None = 1, e_mac_pj: float = 4.6,
-                 e_ac_pj: float = 0.9, modules=("vision", "llm"), timesteps: int = 16, spike_l=None, spike_v=None,
-                 quant: str | None = None, calibration=None, cache_dir: str | None = None):  # fmt: skip
+                 split: str = "val_unseen", torch_threads: int | None = 1, e_mac_pj: float | None = None,
+                 e_ac_pj: float | None = None, modules: Sequence[str] = ("vision", "llm"), timesteps: int = 16,
+                 spike_l: Mapping | None = None, spike_v: Mapping | None = None, quant: str | None = None,
+                 calibration: Mapping | None = None, cache_dir: str | None = None) -> None:  # fmt: skip
         from spikevla_cli.runtime import resolve_device
         from spikevla_cli.vla import spiking as sp
         from spikevla_cli.vla.meter import VLAMeter
@@ -62,7 +69,7 @@ class VLAAgent:
         self._black = None
         self.totals = {"vision_calls": 0, "steps": 0, "queries": 0}
 
-    def prepare(self, data_dir, scenes_dir) -> None:
+    def prepare(self, data_dir: str | Path, scenes_dir: str | Path) -> None:
         """Called by the eval stage: the instruction pool of ``split`` for ``instructions='shuffled'``."""
         if self.mode != "shuffled":
             return
@@ -75,7 +82,7 @@ class VLAAgent:
         self._swap = {e.episode_id: eps[(i + n // 2) % n].instruction_text for i, e in enumerate(eps)}
 
     # ---- episode ----------------------------------------------------------------------------------------
-    def reset(self, episode) -> None:
+    def reset(self, episode: VLNEpisode) -> None:
         text = episode.instruction_text
         if self.mode == "shuffled":
             if episode.episode_id not in self._swap:
@@ -103,7 +110,7 @@ class VLAAgent:
             self.queue = list(action.primitives)
         return self.queue.pop(0) if self.queue else STOP
 
-    def _query(self):
+    def _query(self) -> NavAction:
         cur = len(self.frames) - 1
         idx = history_indices(cur, self.meta.frames) + [cur]
         todo = sorted({i for i in idx if i >= 0 and i not in self.tokens})
@@ -142,7 +149,7 @@ class VLAAgent:
                 "mem_mb": self.mem_mb}  # fmt: skip
 
 
-def llm_macs(llm, tokens: int, past: int = 0) -> int:
+def llm_macs(llm: torch.nn.Module, tokens: int, past: int = 0) -> int:
     """Dense MACs of a Llama forward over ``tokens`` new positions after ``past`` cached ones, logits for the last.
 
     Every ``nn.Linear`` of the decoder (q/k/v/o, gate/up/down) per new token, attention ``q k^T`` and ``a v``

@@ -6,14 +6,20 @@ calibration batches built from them (``inputs_embeds`` with the frames' tokens, 
 from __future__ import annotations
 
 from collections.abc import Mapping
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
 
 from spikevla_cli.errors import SpikevlaError
 
+if TYPE_CHECKING:
+    from spikevla_cli.vla.model import NavilaVLA
 
-def calibration_samples(vla, cal: Mapping, eval_split: str | None = None, extra: int = 0) -> list[dict]:
+
+def calibration_samples(
+    vla: NavilaVLA, cal: Mapping, eval_split: str | None = None, extra: int = 0
+) -> list[dict]:
     """[{"frames": (F, S, S, 3) uint8, "ids": prompt ids, "episode": k}] from ground-truth replays of the first
     ``calibration.episodes`` (+ ``extra`` held-out ones, ``episode`` >= episodes) train episodes."""
     from spikevla_cli.vla.prompt import build_ids
@@ -57,7 +63,7 @@ def calibration_samples(vla, cal: Mapping, eval_split: str | None = None, extra:
     return out
 
 
-def _annotation_samples(vla, cal: Mapping, extra: int) -> list[dict]:
+def _annotation_samples(vla: NavilaVLA, cal: Mapping, extra: int) -> list[dict]:
     """``agent.calibration.annotations=<dir>``: the first records of ``<dir>/<calibration.annotation_file>``
     (data=vlnce's schema: q, a, frames), ``samples_per_episode`` records per "episode"."""
     from spikevla_cli.vla.prompt import build_ids, history_indices
@@ -77,7 +83,7 @@ def _annotation_samples(vla, cal: Mapping, extra: int) -> list[dict]:
 
 
 @torch.no_grad()
-def llm_batches(vla, samples: list[dict]) -> list[dict]:
+def llm_batches(vla: NavilaVLA, samples: list[dict]) -> list[dict]:
     """Spike-L / GPTQ calibration batches: inputs_embeds with the frames' tokens, the visual-position mask."""
     from spikevla_cli.vla.prompt import IMAGE_ID
 

@@ -7,13 +7,18 @@ the energy of one query (tower + projector for the frames, LLM prefill + decodin
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import torch
 
 from spikevla_cli.vla.meter import VLAMeter
 
+if TYPE_CHECKING:
+    from spikevla_cli.vla.model import NavilaVLA
+
 
 @torch.no_grad()
-def first_logits(vla, sample: dict) -> torch.Tensor:
+def first_logits(vla: NavilaVLA, sample: dict) -> torch.Tensor:
     """(V,) next-token logits after the prompt (the modality mask goes to a Spike-L LLM)."""
     from spikevla_cli.vla.prompt import IMAGE_ID
 
@@ -23,7 +28,13 @@ def first_logits(vla, sample: dict) -> torch.Tensor:
     return vla.llm(inputs_embeds=emb, logits_to_keep=1, **extra).logits[0, -1].float()
 
 
-def compare(ann, snn, samples: list[dict], e_mac_pj: float = 4.6, e_ac_pj: float = 0.9) -> dict[str, float]:
+def compare(
+    ann: NavilaVLA,
+    snn: NavilaVLA,
+    samples: list[dict],
+    e_mac_pj: float | None = None,
+    e_ac_pj: float | None = None,
+) -> dict[str, float]:
     """Mean over ``samples``: ``logit_rel_mse``, ``answer_agreement``, ``energy_j`` / ``ann_energy_j`` per query
     and per module, firing rates; plus ``mem_mb`` / ``ann_mem_mb``."""
     meters = {"ann": VLAMeter(ann, e_mac_pj, e_ac_pj), "snn": VLAMeter(snn, e_mac_pj, e_ac_pj)}

@@ -11,12 +11,18 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vla.actions import ALL_ACTIONS
+
+if TYPE_CHECKING:
+    from spikevla_cli.vla.model import NavilaVLA
+    from spikevla_cli.vla.sft_dataset import SFTDataset
+    from spikevla_cli.vla.vlnce_data import VLNCEDataset
 
 
 @dataclass
@@ -108,7 +114,9 @@ def tokenizer_corpus(model: DictConfig, instructions: list[str]) -> list[str]:
     )
 
 
-def sft_dataset(cfg: DictConfig, episodes: EpisodeSet, vla, train: bool):
+def sft_dataset(
+    cfg: DictConfig, episodes: EpisodeSet, vla: NavilaVLA, train: bool
+) -> SFTDataset | VLNCEDataset:
     """The SFT dataset of a split; embedded episodes are rendered into the cache first (once)."""
     from spikevla_cli.vla.sft_dataset import SFTDataset
 

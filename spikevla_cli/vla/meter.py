@@ -14,19 +14,30 @@ spike tokens / spike slots of the Spike-L units.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import torch
 
-from spikevla_cli.energy import dense_macs, memory_mb
+from spikevla_cli.energy import dense_macs, load_preset, memory_mb
 from spikevla_cli.vla.spiking import SpikingTower
+
+if TYPE_CHECKING:
+    from spikevla_cli.vla.model import NavilaVLA
 
 KEYS = ("vision_macs", "vision_sops", "projector_macs", "language_macs", "language_sops", "language_events",
         "language_slots", "vision_all_sops", "vision_dense")  # fmt: skip
 
 
 class VLAMeter:
-    """Counts what the VLA's tower, projector and LLM do in one episode (``reset`` per episode)."""
+    """Counts what the VLA's tower, projector and LLM do in one episode (``reset`` per episode).
 
-    def __init__(self, vla, e_mac_pj: float = 4.6, e_ac_pj: float = 0.9) -> None:
+    ``e_mac_pj`` / ``e_ac_pj``: picojoules per MAC / per synaptic operation; None takes the ``paper`` preset's
+    (conf/energy/paper.yaml)."""
+
+    def __init__(self, vla: NavilaVLA, e_mac_pj: float | None = None, e_ac_pj: float | None = None) -> None:
+        paper = load_preset("paper") if e_mac_pj is None or e_ac_pj is None else None
+        e_mac_pj = paper.e_mac_pj if e_mac_pj is None else e_mac_pj
+        e_ac_pj = paper.e_ac_pj if e_ac_pj is None else e_ac_pj
         self.vla, self.e_mac, self.e_ac = vla, float(e_mac_pj) * 1e-12, float(e_ac_pj) * 1e-12
         self._per_frame: tuple[float, float] | None = None
         self.reset()

@@ -8,7 +8,12 @@ frame at full scale), so the LLM sees ``[V_h (t*T), V_c (T), text]`` exactly as 
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
+
+if TYPE_CHECKING:
+    from transformers import PreTrainedTokenizerBase
 
 IMAGE_ID = -200  # sentinel for one frame's visual tokens (LLaVA's IMAGE_TOKEN_INDEX)
 IGNORE = -100  # label ignored by the cross-entropy (HF convention)
@@ -40,7 +45,7 @@ def render_prompt(template: str, instruction: str, frames: int) -> str:
     return template.format(history=" ".join([PLACEHOLDER] * (frames - 1)), instruction=instruction.strip())
 
 
-def build_ids(tokenizer, template: str, instruction: str, frames: int) -> list[int]:
+def build_ids(tokenizer: PreTrainedTokenizerBase, template: str, instruction: str, frames: int) -> list[int]:
     """Prompt token ids with one :data:`IMAGE_ID` per frame (BOS first when the tokenizer has one)."""
     text = render_prompt(template, instruction, frames)
     pieces = text.split(PLACEHOLDER)
@@ -55,6 +60,6 @@ def build_ids(tokenizer, template: str, instruction: str, frames: int) -> list[i
     return ids
 
 
-def answer_ids(tokenizer, text: str) -> list[int]:
+def answer_ids(tokenizer: PreTrainedTokenizerBase, text: str) -> list[int]:
     """Answer token ids, ending in EOS (the only positions the SFT loss is computed on)."""
     return tokenizer(text, add_special_tokens=False)["input_ids"] + [tokenizer.eos_token_id]

@@ -23,6 +23,7 @@ import tempfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import torch
 from torch import nn
@@ -32,6 +33,9 @@ from spikevla_cli.snn.converter import ConversionConfig
 from spikevla_cli.snn.spike_l import SpikeLConfig
 from spikevla_cli.snn.spike_l.quant import METHODS as QUANT_METHODS
 from spikevla_cli.vla.calib import calibration_samples, llm_batches
+
+if TYPE_CHECKING:
+    from spikevla_cli.vla.model import NavilaVLA
 
 MODULES = ("vision", "llm")
 FORMAT, META = 1, "spikevla_vla.json"
@@ -75,7 +79,7 @@ def _prefixed(fn, where: str):
 
 
 def settings(
-    spiking=False, modules: Sequence[str] = MODULES, timesteps: int = 16, spike_l: Mapping | None = None,
+    spiking: bool | str = False, modules: Sequence[str] = MODULES, timesteps: int = 16, spike_l: Mapping | None = None,
     spike_v: Mapping | None = None, quant: str | None = None, calibration: Mapping | None = None,
     base_spike_l: Mapping | None = None, spike_l_key: str = "agent.spike_l",
 ) -> SpikeSettings:  # fmt: skip
@@ -144,7 +148,7 @@ class SpikingTower(nn.Module):
     def reset_counts(self) -> None:
         self.counts = {"images": 0, "sops": 0.0, "first_macs": 0.0, "dense_macs": 0.0, "all_sops": 0.0}
 
-    def forward(self, pixel_values: torch.Tensor, output_hidden_states: bool = False, **_):
+    def forward(self, pixel_values: torch.Tensor, output_hidden_states: bool = False, **_: object) -> object:
         self.snn.reset_stats()
         sim = self.snn.simulate(pixel_values=pixel_values, output_hidden_states=output_hidden_states,
                                 timesteps=self.timesteps, record=True)  # fmt: skip
@@ -161,7 +165,7 @@ class SpikingTower(nn.Module):
 
 # ---- conversion, saving, the cache ------------------------------------------------------------------------------
 @torch.no_grad()
-def convert_vla(vla, s: SpikeSettings, samples: list[dict]):
+def convert_vla(vla: NavilaVLA, s: SpikeSettings, samples: list[dict]) -> NavilaVLA:
     """Convert ``vla`` in place (tower first, so the LLM calibrates on the spiking tower's tokens); returns it."""
     from spikevla_cli.snn.converter import convert
     from spikevla_cli.snn.spike_l import convert_llm
@@ -187,7 +191,7 @@ def convert_vla(vla, s: SpikeSettings, samples: list[dict]):
     return vla
 
 
-def save_converted(vla, s: SpikeSettings, source: str | Path, out: str | Path) -> Path:
+def save_converted(vla: NavilaVLA, s: SpikeSettings, source: str | Path, out: str | Path) -> Path:
     """Directory ``out``: ``vla/`` (the source checkpoint, copied), ``tower/`` (Spike-V, snn/io.py format),
     ``llm/`` (Spike-L, ``save_spike_l``) for the converted modules, and ``spikevla_vla.json``; atomic."""
     from spikevla_cli.snn import io as snn_io
@@ -215,7 +219,7 @@ def save_converted(vla, s: SpikeSettings, source: str | Path, out: str | Path) -
     return out
 
 
-def load_converted(path: str | Path, device: str | torch.device = "cpu"):
+def load_converted(path: str | Path, device: str | torch.device = "cpu") -> NavilaVLA:
     """A VLA saved by :func:`save_converted` (the spiking modules rebuilt from the allow-listed classes)."""
     from spikevla_cli.snn import io as snn_io
     from spikevla_cli.vla.model import NavilaVLA
@@ -246,7 +250,10 @@ def cache_key(checkpoint: Path, s: SpikeSettings) -> str:
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
 
-def prepare(checkpoint: Path, s: SpikeSettings, device, cache_dir: str | None = None, eval_split=None):
+def prepare(
+    checkpoint: Path, s: SpikeSettings, device: str | torch.device, cache_dir: str | None = None,
+    eval_split: str | None = None,
+) -> NavilaVLA:  # fmt: skip
     """The VLA to evaluate: the ANN, its INT4 baseline, or SpikeVLA (loaded from the cache when present)."""
     from spikevla_cli.vla.model import NavilaVLA
 

@@ -11,13 +11,19 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from spikevla_cli.errors import SpikevlaError
+
+if TYPE_CHECKING:
+    from transformers import PreTrainedTokenizerBase, PreTrainedTokenizerFast
 
 SPECIALS = {"bos_token": "<s>", "eos_token": "</s>", "pad_token": "<pad>", "unk_token": "<unk>"}
 
 
-def train_tokenizer(texts: Iterable[str], vocab_size: int = 2048, max_token_length: int = 16):
+def train_tokenizer(
+    texts: Iterable[str], vocab_size: int = 2048, max_token_length: int = 16
+) -> PreTrainedTokenizerFast:
     """A BPE ``PreTrainedTokenizerFast`` trained on ``texts`` (deterministic for the same texts)."""
     from tokenizers import Tokenizer, decoders, models, pre_tokenizers, trainers
     from transformers import PreTrainedTokenizerFast
@@ -35,7 +41,7 @@ def train_tokenizer(texts: Iterable[str], vocab_size: int = 2048, max_token_leng
     return PreTrainedTokenizerFast(tokenizer_object=tok, **SPECIALS)
 
 
-def load_tokenizer(path: str | Path, key: str = "agent.checkpoint"):
+def load_tokenizer(path: str | Path, key: str = "agent.checkpoint") -> PreTrainedTokenizerBase:
     """A saved tokenizer directory or HF id (``AutoTokenizer``); a missing one is a one-line error."""
     from transformers import AutoTokenizer
 

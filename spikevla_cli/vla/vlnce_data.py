@@ -16,11 +16,11 @@ import torch
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vla.actions import parse_action
-from spikevla_cli.vla.model import resize_uint8
+from spikevla_cli.vla.model import NavilaVLA, resize_uint8
 from spikevla_cli.vla.prompt import IGNORE, answer_ids, build_ids, history_indices
 
 
-def load_annotations(root, name: str, limit=None) -> list[dict]:
+def load_annotations(root: str | Path | None, name: str, limit: int | None = None) -> list[dict]:
     """Validated records of ``<root>/<name>`` (one-line errors name the file and the record)."""
     if not root:
         raise SpikevlaError("data.root=null: data=vlnce needs the folder of annotations + rendered frames")
@@ -45,7 +45,9 @@ def load_annotations(root, name: str, limit=None) -> list[dict]:
 
 
 class VLNCEDataset(torch.utils.data.Dataset):
-    def __init__(self, records: list[dict], root, vla, stop_duplicates: int = 1):
+    def __init__(
+        self, records: list[dict], root: str | Path, vla: NavilaVLA, stop_duplicates: int = 1
+    ) -> None:
         self.root, self.vla = Path(str(root)).expanduser(), vla
         idx = list(range(len(records)))
         stops = [i for i in idx if parse_action(str(records[i]["a"])).kind == "stop"]

@@ -12,14 +12,14 @@ Embedding lookups are memory reads, not counted. The ANN's Linears are N * C * O
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass
 
 import torch
 from torch import nn
 
-from spikevla_cli.energy import LayerStat, estimate
+from spikevla_cli.energy import CostPreset, LayerStat, estimate
 from spikevla_cli.snn.spike_l.convert import find_blocks
 from spikevla_cli.snn.spike_l.gptq import group_size_for
 from spikevla_cli.snn.spike_l.linear import SpikeLinear
@@ -200,7 +200,7 @@ def ann_layer_stats(model: nn.Module, batch: dict) -> list[LayerStat]:
     return out
 
 
-def energy(stats: list[LayerStat], preset="paper") -> dict[str, float]:
+def energy(stats: list[LayerStat], preset: str | Mapping | CostPreset = "paper") -> dict[str, float]:
     """E = E_MAC * (dense MACs) + E_AC * SOPs; ACE; the fraction of operations that are additions."""
     sops = sum(s.sops for s in stats)
     macs = sum(s.dense_macs for s in stats if s.kind != "spike_linear")
