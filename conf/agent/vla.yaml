@@ -11,6 +11,8 @@ split: ${oc.select:benchmark.split,val_unseen}   # the instruction pool for `shu
 torch_threads: 1               # torch intra-op threads (a shared 2-core CPU)
 e_mac_pj: ${energy.e_mac_pj}   # energy: dense MACs x E_MAC ...
 e_ac_pj: ${energy.e_ac_pj}     # ... + synaptic operations x E_AC (spiking modules), per module (docs/spike_l.md)
+mac_bits: ${energy.mac_bits}   # ACE = MACs x mac_bits[0] x mac_bits[1] + SOPs x ac_bits[0] x ac_bits[1] (the energy preset's)
+ac_bits: ${energy.ac_bits}
 # SpikeVLA (docs/spike_l.md "SpikeVLA in the closed loop"): converted at start-up, or loaded from cache_dir
 spiking: false                 # true: Spike-V on the tower and/or Spike-L on the LLM (agent.modules)
 modules: [vision, llm]         # what spikes: [vision, llm] full SpikeVLA | [llm] w/o V | [vision] w/o L (tab:vlt)

@@ -38,7 +38,8 @@ class VLAAgent:
 
     def __init__(self, checkpoint: str, device: str = "cpu", spiking: bool = False, instructions: str = "own",
                  split: str = "val_unseen", torch_threads: int | None = 1, e_mac_pj: float | None = None,
-                 e_ac_pj: float | None = None, modules: Sequence[str] = ("vision", "llm"), timesteps: int = 16,
+                 e_ac_pj: float | None = None, mac_bits: Sequence[int] | None = None,
+                 ac_bits: Sequence[int] | None = None, modules: Sequence[str] = ("vision", "llm"), timesteps: int = 16,
                  spike_l: Mapping | None = None, spike_v: Mapping | None = None, quant: str | None = None,
                  calibration: Mapping | None = None, cache_dir: str | None = None) -> None:  # fmt: skip
         from spikevla_cli.runtime import resolve_device
@@ -63,7 +64,7 @@ class VLAAgent:
             self.vla = sp.prepare(Path(path), settings, resolve_device(device), cache_dir, split)
         self.settings = settings
         self.meta, self.mode, self.split = self.vla.meta, instructions, str(split)
-        self.meter = VLAMeter(self.vla, e_mac_pj, e_ac_pj)
+        self.meter = VLAMeter(self.vla, e_mac_pj, e_ac_pj, mac_bits, ac_bits)
         self.mem_mb = self.meter.mem_mb()
         self._swap: dict[str, str] = {}
         self._black = None
@@ -138,7 +139,7 @@ class VLAAgent:
 
     def episode_stats(self) -> dict:
         """Per-episode record fields: ``invalid_actions``, ``vision_calls_per_step``, ``vla_queries``,
-        ``energy/{vision,projector,language}_j``, ``firing_rate/{vision,language}`` (spiking modules) and
+        ``energy/{vision,projector,language}_j``, ``ace``, ``firing_rate/{vision,language}`` (spiking modules) and
         ``mem_mb`` (the model as evaluated)."""
         steps = max(1, self.stats["steps"])
         e = self.meter.energy()

@@ -7,6 +7,7 @@ the energy of one query (tower + projector for the frames, LLM prefill + decodin
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import torch
@@ -34,10 +35,13 @@ def compare(
     samples: list[dict],
     e_mac_pj: float | None = None,
     e_ac_pj: float | None = None,
+    mac_bits: Sequence[int] | None = None,
+    ac_bits: Sequence[int] | None = None,
 ) -> dict[str, float]:
-    """Mean over ``samples``: ``logit_rel_mse``, ``answer_agreement``, ``energy_j`` / ``ann_energy_j`` per query
-    and per module, firing rates; plus ``mem_mb`` / ``ann_mem_mb``."""
-    meters = {"ann": VLAMeter(ann, e_mac_pj, e_ac_pj), "snn": VLAMeter(snn, e_mac_pj, e_ac_pj)}
+    """Mean over ``samples``: ``logit_rel_mse``, ``answer_agreement``, ``energy_j`` / ``ann_energy_j`` (and ``ace`` /
+    ``ann_ace``) per query and per module, firing rates; plus ``mem_mb`` / ``ann_mem_mb``."""
+    prices = (e_mac_pj, e_ac_pj, mac_bits, ac_bits)
+    meters = {"ann": VLAMeter(ann, *prices), "snn": VLAMeter(snn, *prices)}
     mse, agree = [], []
     for s in samples:
         a, b = first_logits(ann, s), first_logits(snn, s)

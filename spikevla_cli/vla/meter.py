@@ -14,6 +14,7 @@ spike tokens / spike slots of the Spike-L units.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import torch
@@ -31,14 +32,18 @@ KEYS = ("vision_macs", "vision_sops", "projector_macs", "language_macs", "langua
 class VLAMeter:
     """Counts what the VLA's tower, projector and LLM do in one episode (``reset`` per episode).
 
-    ``e_mac_pj`` / ``e_ac_pj``: picojoules per MAC / per synaptic operation; None takes the ``paper`` preset's
-    (conf/energy/paper.yaml)."""
+    ``e_mac_pj`` / ``e_ac_pj``: picojoules per MAC / per synaptic operation; ``mac_bits`` / ``ac_bits``: the
+    operand widths of ACE (PokeBNN: a MAC weighs i * j); None takes the ``paper`` preset's (conf/energy/paper.yaml).
+    """
 
-    def __init__(self, vla: NavilaVLA, e_mac_pj: float | None = None, e_ac_pj: float | None = None) -> None:
-        paper = load_preset("paper") if e_mac_pj is None or e_ac_pj is None else None
+    def __init__(self, vla: NavilaVLA, e_mac_pj: float | None = None, e_ac_pj: float | None = None,
+                 mac_bits: Sequence[int] | None = None, ac_bits: Sequence[int] | None = None) -> None:  # fmt: skip
+        paper = load_preset("paper")
         e_mac_pj = paper.e_mac_pj if e_mac_pj is None else e_mac_pj
         e_ac_pj = paper.e_ac_pj if e_ac_pj is None else e_ac_pj
+        mac_bits, ac_bits = mac_bits or paper.mac_bits, ac_bits or paper.ac_bits
         self.vla, self.e_mac, self.e_ac = vla, float(e_mac_pj) * 1e-12, float(e_ac_pj) * 1e-12
+        self.ace_mac, self.ace_ac = int(mac_bits[0]) * int(mac_bits[1]), int(ac_bits[0]) * int(ac_bits[1])
         self._per_frame: tuple[float, float] | None = None
         self.reset()
 
@@ -106,14 +111,17 @@ class VLAMeter:
         return text
 
     def energy(self) -> dict[str, float]:
-        """``energy_j`` (total) and ``energy/{vision,projector,language}_j`` of the episode so far."""
+        """``energy_j`` (total), ``energy/{vision,projector,language}_j`` and ``ace`` (MACs x ace_mac + SOPs x
+        ace_ac, priced like the energy) of the episode so far."""
         c, m, a = self.c, self.e_mac, self.e_ac
         parts = {
             "energy/vision_j": c["vision_macs"] * m + c["vision_sops"] * a,
             "energy/projector_j": c["projector_macs"] * m,
             "energy/language_j": c["language_macs"] * m + c["language_sops"] * a,
         }
-        return {"energy_j": sum(parts.values()), **parts}
+        macs = c["vision_macs"] + c["projector_macs"] + c["language_macs"]
+        ace = macs * self.ace_mac + (c["vision_sops"] + c["language_sops"]) * self.ace_ac
+        return {"energy_j": sum(parts.values()), **parts, "ace": ace}
 
     def rates(self) -> dict[str, float]:
         out = {}

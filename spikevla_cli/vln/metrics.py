@@ -176,6 +176,7 @@ LEGGED_KEYS = {
             "energy/vision_j",
             "energy/projector_j",
             "energy/language_j",
+            "ace",
             "firing_rate/vision",
             "firing_rate/language",
             "mem_mb",

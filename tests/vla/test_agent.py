@@ -46,6 +46,8 @@ def test_closed_loop_encodes_each_frame_once_and_drains_the_queue(tiny_ckpt, mon
     assert (
         st["energy/vision_j"] > 0 and st["energy/projector_j"] > 0 and st["energy/language_j"] == 0.0
     )  # stub answers
+    # ACE prices the same MACs as the energy (ANN: no SOPs): paper preset 4.6 pJ and 16 x 8 bits per MAC
+    assert st["ace"] == pytest.approx(agent.episode_energy_j() / 4.6e-12 * 16 * 8, rel=1e-9)
 
 
 def test_real_decoding_always_yields_an_action(tiny_ckpt) -> None:

@@ -115,6 +115,7 @@ def test_spike_l_spends_less_language_energy_than_the_ann_and_logs_every_part(sh
     ann, spk = (m.energy() for m in meters)
     assert spk["energy/language_j"] < ann["energy/language_j"]  # the paper's claim for Spike-L (tab:vlt)
     assert spk["energy/vision_j"] == ann["energy/vision_j"] > 0  # w/o V: the same dense tower
+    assert spk["ace"] < ann["ace"]  # ACE falls with the energy: SOPs weigh 16 x 1 bits, MACs 16 x 8
     for e in (ann, spk):
         parts = e["energy/vision_j"] + e["energy/projector_j"] + e["energy/language_j"]
         assert e["energy_j"] == pytest.approx(parts) and e["energy/projector_j"] > 0
