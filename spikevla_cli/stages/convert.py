@@ -29,6 +29,7 @@ from spikevla_cli.snn import io as snn_io
 from spikevla_cli.snn import report
 from spikevla_cli.snn.alloc import keep_freed_memory
 from spikevla_cli.snn.converter import ConversionConfig, convert
+from spikevla_cli.tracking import TrackedRun
 
 
 def timesteps_of(cfg: DictConfig) -> list[int]:
@@ -95,8 +96,9 @@ class _DeviceBatches(Sequence):
 TARGETS = ("tower", "vla")
 
 
-def run_vla(cfg: DictConfig, tracker) -> dict[str, float]:
-    """``target=vla``: convert, compare with the ANN on ``agent.calibration.holdout_episodes``, save, reload."""
+def run_vla(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
+    """``target=vla``: convert, compare with the ANN on ``holdout_episodes`` train episodes after the calibration
+    ones (never on the calibration prompts themselves), save, reload."""
     import copy
 
     from spikevla_cli.vla import spiking as sp
@@ -114,20 +116,27 @@ def run_vla(cfg: DictConfig, tracker) -> dict[str, float]:
         raise SpikevlaError(f"agent.checkpoint={a.checkpoint}: no such directory")
     torch.set_num_threads(int(a.get("torch_threads") or torch.get_num_threads()))
     ann = NavilaVLA.from_pretrained(path, device=resolve_device(cfg.device))
-    holdout = int(cfg.get("holdout_episodes", 2))
+    holdout = int(cfg.holdout_episodes)
     samples = sp.calibration_samples(ann, s.calibration, str(a.split), extra=holdout)
-    n_cal = int(s.calibration.get("episodes", 8))
+    n_cal = int(s.calibration.get("episodes", 8))  # calibration_samples' own default
     cal, held = [x for x in samples if x["episode"] < n_cal], [x for x in samples if x["episode"] >= n_cal]
+    if not held:  # the comparison would run on the calibration prompts and flatter the SpikeVLA
+        raise SpikevlaError(
+            f"holdout_episodes={holdout}: the calibration split has no episodes left after the "
+            f"agent.calibration.episodes={n_cal} calibration ones (lower agent.calibration.episodes)"
+        )
     t0 = time.perf_counter()
     vla = sp.convert_vla(copy.deepcopy(ann), s, cal)
     metrics = {"calibration_s": time.perf_counter() - t0, "calibration_prompts": float(len(cal))}
     out = sp.save_converted(vla, s, path, Path(tracker.output_dir) / "spike_vla")
     again = sp.load_converted(out, ann.device)
-    probe = (held or cal)[0]
+    probe = held[0]
     metrics["reload_max_abs_diff"] = float(
         (first_logits(vla, probe) - first_logits(again, probe)).abs().max()
     )
-    metrics.update(compare(ann, vla, held or cal, float(a.e_mac_pj), float(a.e_ac_pj)))
+    metrics.update(
+        compare(ann, vla, held, float(a.e_mac_pj), float(a.e_ac_pj), a.get("mac_bits"), a.get("ac_bits"))
+    )
     tracker.log_metrics(metrics)
     tracker.log_artifact(out, "spike_vla")
     print(f"SpikeVLA ({'+'.join(s.modules)}, T={s.timesteps}) saved to {out}: " + ", ".join(
@@ -135,7 +144,7 @@ def run_vla(cfg: DictConfig, tracker) -> dict[str, float]:
     return metrics
 
 
-def run(cfg: DictConfig, tracker) -> dict[str, float]:
+def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     """Convert, evaluate every T in ``snn.timesteps``, log metrics and artifacts; returns headline metrics."""
     target = str(cfg.get("target", "tower"))
     if target not in TARGETS:

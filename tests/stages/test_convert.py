@@ -148,3 +148,25 @@ def test_full_embedded_default(cli_overrides, mlflow_uri) -> None:
     steps = sorted(mse)
     assert all(mse[a] > mse[b] for a, b in zip(steps, steps[1:], strict=False))
     assert all(energy[a] < energy[b] for a, b in zip(steps, steps[1:], strict=False))
+
+
+@pytest.mark.slow
+def test_target_vla_converts_the_shipped_vla_and_compares_on_held_out_prompts(
+    cli_overrides, mlflow_uri
+) -> None:
+    """`spikevla convert target=vla`: Spike-V + Spike-L of data/checkpoints/vla_embedded, calibrated on 1 train
+    episode, compared with the ANN on the next one (about a minute on 2 cores)."""
+    args = ["convert", "target=vla", "agent.calibration.episodes=1", "agent.calibration.samples_per_episode=2",
+            "holdout_episodes=1"]  # fmt: skip
+    assert run_cli([*args, *cli_overrides]) == 0
+    client = MlflowClient(mlflow_uri)
+    run = _run(client)
+    m = run.data.metrics
+    assert m["calibration_prompts"] == 2 and m["prompts"] == 2  # 1 x 2 calibration, 1 x 2 held out: disjoint
+    assert m["reload_max_abs_diff"] == 0  # the saved SpikeVLA reloads to the same logits
+    assert 0 <= m["answer_agreement"] <= 1 and m["logit_rel_mse"] > 0  # spiking is not the ANN to the bit
+    assert m["energy_j"] < m["ann_energy_j"] and m["ace"] < m["ann_ace"]  # the paper's claim, per query
+    assert m["mem_mb"] < m["ann_mem_mb"]
+    assert m["firing_rate/vision"] > 0 and m["firing_rate/language"] > 0
+    files = {a.path for a in client.list_artifacts(run.info.run_id, "spike_vla")}
+    assert "spike_vla/spikevla_vla.json" in files
