@@ -158,9 +158,9 @@ def test_paper_preset_runs_with_a_tiny_budget(
         runs = MlflowClient(mlflow_uri).search_runs(
             [e.experiment_id for e in MlflowClient(mlflow_uri).search_experiments()]
         )
-        finished = [
-            r for r in runs if r.info.status == "FINISHED" and r.data.tags.get("spikevla.sweep") != "parent"
-        ]
+        failed = [(r.info.run_name, r.info.status) for r in runs if r.info.status != "FINISHED"]
+        assert not failed, failed  # every job of a multirun (and its parent) ran to the end
+        finished = [r for r in runs if r.data.tags.get("spikevla.sweep") != "parent"]
         assert finished and all(
             r.data.tags.get("spikevla.table") for r in finished
         )  # the report finds them by tag
