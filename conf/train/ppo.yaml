@@ -13,7 +13,7 @@ teacher_updates: 800            # Adam steps on the aggregated data per round
 teacher_lr: 1.0e-3
 teacher_batch: 512
 command_dependence_every: 10   # log train/command_dependence every 10 iterations (0 = off); ~10 ms each
-threads: 1                      # torch threads: one beat two on 2 cores (notes/spikea_rslrl_go2.md addendum)
+threads: 1                      # torch threads: one beat two in the PPO loop on a shared 2-core box (measured)
 algorithm:                      # rsl_rl PPO defaults unless noted (legged_gym / Isaac Lab Go2 use the same)
   learning_rate: ${policy.learning_rate}  # per actor: policy/spike_a.yaml 1e-3, policy/ann.yaml 3e-4
   schedule: fixed               # rsl_rl's adaptive (KL 0.01) schedule drove lr to its 1e-5 floor within ~100
