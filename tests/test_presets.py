@@ -104,6 +104,15 @@ PAPER_RUNS = {
         "",
     ),  # fmt: skip
     "paper_table4": (["eval", "go2", "experiment=paper_table4", "debug=eval_go2"], 0, ""),
+    # the Spike-A ablations: every job of the multirun, one tiny PPO iteration each
+    **{
+        f"paper_spike_a_{k}": (
+            ["train-policy", "-m", f"experiment=paper_spike_a_{k}", "debug=train_policy"],
+            0,
+            "",
+        )
+        for k in ("T", "P", "kernels", "actor", "critic")
+    },
     # every job of tab:vlt / tab:quant: 1 episode of 8 steps each (passes once Spike-L and the INT4 baselines land)
     "paper_modules": (
         [

@@ -5,3 +5,6 @@ hydra:
   sweeper:
     params:
       policy.pop_dim: 2,3,5
+tracking:
+  tags:
+    table: action_ablation_P   # the report's tab:action_ablation_P (spikevla report finds the runs by this tag)

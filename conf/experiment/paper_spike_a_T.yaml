@@ -5,3 +5,6 @@ hydra:
   sweeper:
     params:
       policy.timesteps: 2,3,5
+tracking:
+  tags:
+    table: action_ablation_T   # the report's tab:action_ablation_T (spikevla report finds the runs by this tag)

@@ -6,3 +6,6 @@ hydra:
   sweeper:
     params:
       policy.actor_dims: "[128,128],[256,128],[256,256]"
+tracking:
+  tags:
+    table: action_ablation_A   # the report's tab:action_ablation_A (spikevla report finds the runs by this tag)

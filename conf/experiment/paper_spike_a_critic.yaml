@@ -5,3 +5,6 @@ hydra:
   sweeper:
     params:
       policy.critic_dims: "[512,256,128],[512,256,256],[256,256,128]"
+tracking:
+  tags:
+    table: action_ablation_C   # the report's tab:action_ablation_C (spikevla report finds the runs by this tag)

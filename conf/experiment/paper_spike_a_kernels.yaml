@@ -5,3 +5,6 @@ hydra:
   sweeper:
     params:
       policy.kernel: laplacian,gaussian,triangular,imq
+tracking:
+  tags:
+    table: table6   # the report's tab:table6 (spikevla report finds the runs by this tag)
