@@ -44,6 +44,8 @@ ABLATIONS = {  # table key -> (swept param, title)
     "action_ablation_C": ("policy.critic_dims", "tab:action_ablation_C: critic network dimensions"),
     "table6": ("policy.kernel", "tab:table6: population encoder kernels"),
 }
+PRESETS = {"action_ablation_T": "T", "action_ablation_P": "P", "action_ablation_A": "actor",
+           "action_ablation_C": "critic", "table6": "kernels"}  # table key -> conf/experiment/paper_spike_a_<preset>  # fmt: skip
 
 
 def ann2sn(store: RunStore) -> Table:
@@ -155,8 +157,7 @@ def ablation(store: RunStore, key: str) -> Table:
     if kernels:
         ann = [r for r in store.select(TRAIN, policy__name="ann")]
         runs = ann[:1] + [r for r in runs if r.param("policy.name") != "ann"]
-    preset = f"spikevla train-policy experiment=paper_spike_a_{key.rsplit('_', 1)[-1]}" if not kernels else (
-        "spikevla train-policy experiment=paper_spike_a_kernels")  # fmt: skip
+    preset = f"spikevla train-policy -m experiment=paper_spike_a_{PRESETS[key]}"
     if not runs:
         why = f"no train-policy sweep over {param} (`{preset}`)"
         table.rows = [Row(r.label, {**empty(cols, why), **_config(r.cells)}) for r in prows]

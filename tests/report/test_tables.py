@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 from mlflow.tracking import MlflowClient
 
@@ -10,6 +12,8 @@ from spikevla_cli.report import build_tables
 from spikevla_cli.report.model import Reason
 from spikevla_cli.report.runs import collect
 from tests.report.helpers import NAV, log_run, vln_params
+
+CONF = Path(__file__).resolve().parents[2] / "conf" / "experiment"
 
 VLN = "spikevla-eval-vln"
 
@@ -179,4 +183,9 @@ def test_ablation_rows_come_from_the_sweep_and_its_eval_runs(mlflow_uri: str, tm
     assert tab.rows[1].cells["energy_uj"] == pytest.approx(0.03) and tab.rows[1].cells["timesteps"] == "3"
     assert tab.rows[2].cells["lin_vel_error"] == Reason("needs eval go2 of its checkpoint")
     assert t["action_ablation_P"].rows[0].cells["lin_vel_error"].text.startswith("no train-policy sweep over")
+    for key, preset in (("action_ablation_A", "actor"), ("action_ablation_C", "critic")):
+        why = t[key].rows[0].cells["lin_vel_error"].text  # the command names a preset file that exists
+        assert (
+            f"experiment=paper_spike_a_{preset}`" in why and (CONF / f"paper_spike_a_{preset}.yaml").is_file()
+        )
     assert len(t["table4"].rows) == 3  # two evaluated checkpoints + the standing-still reference
