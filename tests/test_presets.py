@@ -104,6 +104,15 @@ PAPER_RUNS = {
         "",
     ),  # fmt: skip
     "paper_table4": (["eval", "go2", "experiment=paper_table4", "debug=eval_go2"], 0, ""),
+    # the Spike-A ablations: every job of the multirun, one tiny PPO iteration each
+    **{
+        f"paper_spike_a_{k}": (
+            ["train-policy", "-m", f"experiment=paper_spike_a_{k}", "debug=train_policy"],
+            0,
+            "",
+        )
+        for k in ("T", "P", "kernels", "actor", "critic")
+    },
     # every job of tab:vlt / tab:quant: 1 episode of 8 steps each (passes once Spike-L and the INT4 baselines land)
     "paper_modules": (
         [
@@ -158,9 +167,9 @@ def test_paper_preset_runs_with_a_tiny_budget(
         runs = MlflowClient(mlflow_uri).search_runs(
             [e.experiment_id for e in MlflowClient(mlflow_uri).search_experiments()]
         )
-        finished = [
-            r for r in runs if r.info.status == "FINISHED" and r.data.tags.get("spikevla.sweep") != "parent"
-        ]
+        failed = [(r.info.run_name, r.info.status) for r in runs if r.info.status != "FINISHED"]
+        assert not failed, failed  # every job of a multirun (and its parent) ran to the end
+        finished = [r for r in runs if r.data.tags.get("spikevla.sweep") != "parent"]
         assert finished and all(
             r.data.tags.get("spikevla.table") for r in finished
         )  # the report finds them by tag
