@@ -30,6 +30,19 @@ if TYPE_CHECKING:
 log = logging.getLogger(__name__)
 
 
+def visual_tokens(idx: list[int], frames, cache: dict, encode, black) -> tuple[torch.Tensor, int]:
+    """Visual tokens ``(len(idx), T, D)`` of frames ``idx`` (``-1``: ``black()``), with the number of tower calls.
+
+    ``cache`` maps a frame index to its tokens; the frames never seen go through ``encode`` in one call, so each
+    frame of an episode is encoded once (the closed-loop agent and the DAgger policy share this).
+    """
+    todo = sorted({i for i in idx if i >= 0 and i not in cache})
+    if todo:
+        out = encode(torch.stack([torch.as_tensor(frames[i]) for i in todo]))
+        cache.update(zip(todo, out, strict=True))
+    return torch.stack([cache[i] if i >= 0 else black() for i in idx]), len(todo)
+
+
 class VLAAgent:
     """Closed-loop VLA agent. ``instructions='shuffled'``: each episode gets another episode's instruction
     (the one ``len(split) // 2`` places further in the split), the ablation that shows the text is read."""
@@ -114,16 +127,11 @@ class VLAAgent:
     def _query(self) -> NavAction:
         cur = len(self.frames) - 1
         idx = history_indices(cur, self.meta.frames) + [cur]
-        todo = sorted({i for i in idx if i >= 0 and i not in self.tokens})
-        with torch.no_grad():
-            if todo:  # one tower call for the frames never seen (in closed loop: only the current one)
-                out = self.meter.encode(torch.stack([self.frames[i] for i in todo]))
-                self.tokens.update(zip(todo, out, strict=True))
-                self.stats["vision_calls"] += len(todo)
-            if any(i < 0 for i in idx) and self._black is None:
-                s = self.meta.image_size
-                self._black = self.vla.encode_frames(torch.zeros(1, s, s, 3, dtype=torch.uint8))[0]
-            visual = torch.stack([self.tokens[i] if i >= 0 else self._black for i in idx])
+        with torch.no_grad():  # in closed loop one tower call per query: only the current frame is new
+            visual, calls = visual_tokens(
+                idx, self.frames, self.tokens, self.meter.encode, self._black_tokens
+            )
+        self.stats["vision_calls"] += calls
         text = self.meter.answer(self.ids, visual)
         self.stats["queries"] += 1
         action = parse_action(text)
@@ -131,6 +139,13 @@ class VLAAgent:
         if not action.valid:
             self.stats["invalid_actions"] += 1
         return action
+
+    def _black_tokens(self) -> torch.Tensor:
+        """Tokens of the black padding frame (encoded once, not metered: it is a constant)."""
+        if self._black is None:
+            s = self.meta.image_size
+            self._black = self.vla.encode_frames(torch.zeros(1, s, s, 3, dtype=torch.uint8))[0]
+        return self._black
 
     # ---- energy -----------------------------------------------------------------------------------------
     def episode_energy_j(self) -> float:

@@ -122,11 +122,7 @@ def _dagger_jobs(cfg: DictConfig, episodes: EpisodeSet) -> list[tuple]:
     from spikevla_cli.vla.dagger import DaggerPolicy, fingerprint
     from spikevla_cli.vln.benchmark import resolve_path
 
-    path = resolve_path(str(dg.policy))
-    if not Path(path).is_dir():
-        raise SpikevlaError(
-            f"data.dagger.policy={dg.policy}: no such directory (a vla/ dir of spikevla finetune)"
-        )
+    path = resolve_path(str(dg.policy))  # the stage's check() refused a missing directory
     policy = DaggerPolicy(path, int(cfg.model.frames), int(cfg.model.image_size))
     extra = {"noise": [float(dg.beta)], "max_steps": int(dg.max_steps), "dagger_policy": fingerprint(path)}
     left, jobs = (None if dg.get("episodes") is None else int(dg.episodes)), []

@@ -21,6 +21,7 @@ import torch
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vla.actions import NavAction, parse_action
+from spikevla_cli.vla.agent import visual_tokens
 from spikevla_cli.vla.prompt import build_ids, history_indices
 
 _PEEK = 1 << 22  # bytes hashed per weights file: enough to tell checkpoints apart, cheap at full scale
@@ -51,7 +52,7 @@ class DaggerPolicy:
 
     def __init__(self, path: str | Path, frames: int, image_size: int):
         self.path, self.frames, self.image_size = str(path), int(frames), int(image_size)
-        self._vla = None
+        self._vla = self._black = None
         self._seen, self._tokens, self._ids = None, {}, None
 
     def __getstate__(self) -> dict:  # a worker loads its own model
@@ -72,7 +73,8 @@ class DaggerPolicy:
         self._vla = vla
         s = self.image_size
         with torch.no_grad():
-            self._black = vla.encode_frames(torch.zeros(1, s, s, 3, dtype=torch.uint8))[0]
+            black = vla.encode_frames(torch.zeros(1, s, s, 3, dtype=torch.uint8))[0]
+        self._black = lambda: black
 
     @torch.no_grad()
     def __call__(self, seen: list, episode) -> NavAction:
@@ -84,9 +86,5 @@ class DaggerPolicy:
             self._ids = build_ids(vla.tokenizer, vla.meta.prompt, episode.instruction_text, self.frames)
         cur = len(seen) - 1
         idx = history_indices(cur, self.frames) + [cur]
-        todo = sorted({i for i in idx if i >= 0 and i not in self._tokens})
-        if todo:
-            out = vla.encode_frames(torch.stack([torch.from_numpy(seen[i]) for i in todo]))
-            self._tokens.update(zip(todo, out, strict=True))
-        visual = torch.stack([self._tokens[i] if i >= 0 else self._black for i in idx])
+        visual, _ = visual_tokens(idx, seen, self._tokens, vla.encode_frames, self._black)
         return parse_action(vla.answer(self._ids, visual))
