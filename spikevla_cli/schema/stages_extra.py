@@ -94,6 +94,8 @@ class FinetuneData(Section):
     eval_samples: PosInt | None = None
     noise: Annotated[list[Prob], Field(min_length=1)] = None
     stop_duplicates: PosInt = None
+    turn_duplicates: PosInt = None
+    mirror: Bool = None
     max_steps: PosInt = None
     cache_dir: Name = None
     shard_episodes: PosInt = None

@@ -136,6 +136,13 @@ def _dagger_jobs(cfg: DictConfig, episodes: EpisodeSet) -> list[tuple]:
     return jobs
 
 
+def _augment(d: DictConfig, train: bool) -> tuple[int, int, bool]:
+    """(stop duplicates, turn duplicates, mirror) of the train set; the eval set is never augmented."""
+    if not train:
+        return 1, 1, False
+    return int(d.stop_duplicates), int(d.get("turn_duplicates") or 1), bool(d.get("mirror", False))
+
+
 def sft_dataset(
     cfg: DictConfig, episodes: EpisodeSet, vla: NavilaVLA, train: bool
 ) -> SFTDataset | VLNCEDataset:
@@ -146,7 +153,7 @@ def sft_dataset(
     if d.name == "vlnce":
         from spikevla_cli.vla.vlnce_data import VLNCEDataset
 
-        return VLNCEDataset(episodes.annotations, d.root, vla, int(d.stop_duplicates) if train else 1)
+        return VLNCEDataset(episodes.annotations, d.root, vla, *_augment(d, train))
     from functools import partial
 
     from spikevla_cli.vla.sft_data import build_cache, load_shards
@@ -188,7 +195,8 @@ def sft_dataset(
     samples["instruction"] = samples["instruction"] + offsets[np.asarray(shard_group)[samples["shard"]]]
     flat = [t for x in instructions for t in x]
     limit = None if train else d.get("eval_samples")
-    ds = SFTDataset(frames, samples, flat, vla, int(d.stop_duplicates) if train else 1, limit, int(cfg.seed))
+    stops, turns, mirror = _augment(d, train)
+    ds = SFTDataset(frames, samples, flat, vla, stops, limit, int(cfg.seed), turns, mirror)
     dagger = np.asarray([j[3] is not None for j in jobs])[np.asarray(shard_group)[samples["shard"]]]
     ds.dagger_samples = int(dagger[ds.index].sum())  # DAgger decision points (with their stop duplicates)
     return ds

@@ -8,6 +8,7 @@ frame at full scale), so the LLM sees ``[V_h (t*T), V_c (T), text]`` exactly as 
 
 from __future__ import annotations
 
+import re
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -63,3 +64,18 @@ def build_ids(tokenizer: PreTrainedTokenizerBase, template: str, instruction: st
 def answer_ids(tokenizer: PreTrainedTokenizerBase, text: str) -> list[int]:
     """Answer token ids, ending in EOS (the only positions the SFT loss is computed on)."""
     return tokenizer(text, add_special_tokens=False)["input_ids"] + [tokenizer.eos_token_id]
+
+
+_LR = re.compile(r"\b(left|right)\b", re.I)
+_SWAP = {"left": "right", "right": "left"}
+
+
+def mirror_text(text: str) -> str:
+    """``text`` with the words "left" and "right" swapped (case kept). "right" meaning "correct" is swapped
+    too: rare in navigation instructions, and then a noisy sample, not a wrong label."""
+
+    def swap(m: re.Match) -> str:
+        w = _SWAP[m.group(0).lower()]
+        return w.capitalize() if m.group(0)[0].isupper() else w
+
+    return _LR.sub(swap, text)

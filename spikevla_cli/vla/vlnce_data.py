@@ -15,9 +15,9 @@ import numpy as np
 import torch
 
 from spikevla_cli.errors import SpikevlaError
-from spikevla_cli.vla.actions import parse_action
+from spikevla_cli.vla.actions import NavAction, parse_action
 from spikevla_cli.vla.model import NavilaVLA, resize_uint8
-from spikevla_cli.vla.prompt import IGNORE, answer_ids, build_ids, history_indices
+from spikevla_cli.vla.prompt import IGNORE, answer_ids, build_ids, history_indices, mirror_text
 
 
 def load_annotations(root: str | Path | None, name: str, limit: int | None = None) -> list[dict]:
@@ -45,22 +45,35 @@ def load_annotations(root: str | Path | None, name: str, limit: int | None = Non
 
 
 class VLNCEDataset(torch.utils.data.Dataset):
+    """Records of :func:`load_records`; duplication and mirroring as :class:`~spikevla_cli.vla.sft_dataset.SFTDataset`."""
+
     def __init__(
-        self, records: list[dict], root: str | Path, vla: NavilaVLA, stop_duplicates: int = 1
-    ) -> None:
+        self, records: list[dict], root: str | Path, vla: NavilaVLA, stop_duplicates: int = 1,
+        turn_duplicates: int = 1, mirror: bool = False,
+    ) -> None:  # fmt: skip
         self.root, self.vla = Path(str(root)).expanduser(), vla
         idx = list(range(len(records)))
-        stops = [i for i in idx if parse_action(str(records[i]["a"])).kind == "stop"]
-        self.index = idx + stops * max(0, int(stop_duplicates) - 1)
+        kinds = [parse_action(str(r["a"])).kind for r in records]
+        stops = [i for i in idx if kinds[i] == "stop"]
+        turns = [i for i in idx if kinds[i] in ("left", "right")]
+        idx += stops * max(0, int(stop_duplicates) - 1) + turns * max(0, int(turn_duplicates) - 1)
+        self.index = [(i, False) for i in idx] + ([(i, True) for i in idx] if mirror else [])
         self.records = records
 
     def __len__(self) -> int:
         return len(self.index)
 
+    def _action(self, i: int) -> NavAction:
+        j, m = self.index[i]
+        act = parse_action(str(self.records[j]["a"]))
+        if m and act.kind in ("left", "right"):
+            act = NavAction("right" if act.kind == "left" else "left", act.repeat)
+        return act
+
     def kind_counts(self) -> dict[str, int]:
         out: dict[str, int] = {}
-        for i in self.index:
-            k = parse_action(str(self.records[i]["a"])).kind
+        for i in range(len(self.index)):
+            k = self._action(i).kind
             out[k] = out.get(k, 0) + 1
         return out
 
@@ -77,7 +90,8 @@ class VLNCEDataset(torch.utils.data.Dataset):
         return resize_uint8(img, self.vla.meta.image_size).numpy()
 
     def __getitem__(self, i: int) -> dict:
-        r = self.records[self.index[i]]
+        j, m = self.index[i]
+        r = self.records[j]
         meta, size = self.vla.meta, self.vla.meta.image_size
         cur = len(r["frames"]) - 1
         idx = history_indices(cur, meta.frames) + [cur]
@@ -85,8 +99,11 @@ class VLNCEDataset(torch.utils.data.Dataset):
         for k, j in enumerate(idx):
             if j >= 0:
                 pix[k] = self._image(r["frames"][j])
-        prompt = self.vla.expand(build_ids(self.vla.tokenizer, meta.prompt, str(r["q"]), meta.frames))
-        act = parse_action(str(r["a"]))
+        if m:
+            pix = np.ascontiguousarray(pix[:, :, ::-1])  # (frames, H, W, C): flip W
+        text = mirror_text(str(r["q"])) if m else str(r["q"])
+        prompt = self.vla.expand(build_ids(self.vla.tokenizer, meta.prompt, text, meta.frames))
+        act = self._action(i)
         ans = answer_ids(self.vla.tokenizer, act.text())
         return {"input_ids": prompt + ans, "labels": [IGNORE] * len(prompt) + ans,
                 "pixel_values": torch.from_numpy(pix), "kind": act.action_id}  # fmt: skip

@@ -53,3 +53,42 @@ def test_collator_pads_right(tiny_vla) -> None:
     assert (batch["labels"][short, min(lens) :] == IGNORE).all()
     out = tiny_vla(**batch)
     assert torch.isfinite(out["loss"]) and out["logits"].shape == (2, 2)
+
+
+def test_turn_samples_are_duplicated(tiny_vla) -> None:
+    frames = [np.zeros((2, 32, 32, 3), np.uint8)]
+    ds = SFTDataset(frames, _samples([1, 2, 3, 0]), ["a", "b"], tiny_vla, turn_duplicates=3)
+    assert ds.kind_counts() == {"stop": 1, "forward": 1, "left": 3, "right": 3}
+
+
+def test_mirror_text_swaps_left_and_right_only() -> None:
+    from spikevla_cli.vla.prompt import mirror_text
+
+    text = "Turn left, then right at the leftover Right door; go straight."
+    assert mirror_text(text) == "Turn right, then left at the leftover Left door; go straight."
+    assert mirror_text(mirror_text(text)) == text
+
+
+def test_mirrored_copy_flips_frames_and_swaps_the_turn(tiny_vla) -> None:
+    frames = [np.zeros((2, 32, 32, 3), np.uint8)]
+    frames[0][:, :, :8] = 255  # a bright left edge
+    ds = SFTDataset(frames, _samples([2, 1]), ["turn left here", "walk right past it"], tiny_vla, mirror=True)
+    assert len(ds) == 4 and ds.kind_counts() == {"stop": 0, "forward": 2, "left": 1, "right": 1}
+    plain, mirrored = ds[0], ds[2]  # sample 0 and its mirrored copy
+    assert plain["kind"] == KINDS.index("left") and mirrored["kind"] == KINDS.index("right")
+    px, mx = plain["pixel_values"][-1].numpy(), mirrored["pixel_values"][-1].numpy()
+    assert (px[:, :8] == 255).all() and (mx[:, -8:] == 255).all() and (mx[:, :-8] == 0).all()
+    tok = tiny_vla.tokenizer
+
+    def answer(item: dict) -> str:
+        return tok.decode([t for t in item["labels"] if t != IGNORE], skip_special_tokens=True).strip()
+
+    assert answer(plain) == "The next action is turn left 30 degrees."
+    assert answer(mirrored) == "The next action is turn right 30 degrees."
+    text = tok.decode([t for t in mirrored["input_ids"] if t >= 0], skip_special_tokens=True)
+    assert "turn right here" in text.lower() and "turn left here" not in text.lower()
+    assert (
+        ds[3]["kind"] == KINDS.index("forward")
+        and "walk left past it"
+        in tok.decode([t for t in ds[3]["input_ids"] if t >= 0], skip_special_tokens=True).lower()
+    )

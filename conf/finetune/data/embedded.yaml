@@ -10,6 +10,8 @@ eval_episodes: 30             # episodes of eval_split rolled out for the eval s
 eval_samples: 512             # a fixed random subset of their decision points
 noise: [0.0, 0.2]             # one oracle rollout per level and episode; level = P(random move instead of the label)
 stop_duplicates: 2            # stop samples repeated (NaVILA: RxR stops 5x)
+turn_duplicates: 1            # turn samples repeated (the labels are ~60 % forward)
+mirror: false                 # add a left-right mirrored copy of every sample (frames flipped, left<->right in text)
 max_steps: 500                # primitive steps per rollout (VLN-CE MAX_EPISODE_STEPS)
 cache_dir: ~/.cache/spikevla/vla_sft   # rendered frames + samples, keyed by everything above
 shard_episodes: 250           # rollouts per cache shard (an interrupted build resumes at the shard)

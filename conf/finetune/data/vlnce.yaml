@@ -5,3 +5,5 @@ train_file: train.json        # [{"video_id", "q", "a", "frames": [...]}], NaVIL
 eval_file: null               # optional held-out annotations (eval/loss, eval/action_accuracy)
 episodes: null                # first N records (null: all)
 stop_duplicates: 5            # NaVILA RxR: stops duplicated 5x
+turn_duplicates: 1            # turn samples repeated (1: NaVILA)
+mirror: false                 # add a left-right mirrored copy of every sample (not in NaVILA)
