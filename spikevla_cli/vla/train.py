@@ -35,6 +35,24 @@ class VLATrainer(Trainer):
         self._tokens += int(inputs["attention_mask"].sum())
         return super().compute_loss(model, inputs, return_outputs=return_outputs, **kw)
 
+    def _save(self, output_dir: str | None = None, state_dict: dict | None = None) -> None:
+        # The VLA is an nn.Module holding HF parts, so Trainer writes its state dict with safetensors, which
+        # refuses tensors sharing memory (tie_word_embeddings: lm_head is embed_tokens). Keep the first name
+        # of each shared tensor; resuming loads non-strictly and the tie restores the other.
+        super()._save(
+            output_dir, unique_tensors(state_dict if state_dict is not None else self.model.state_dict())
+        )
+
+    def _issue_warnings_after_load(self, load_result) -> None:
+        # Trainer loads a non-PreTrainedModel non-strictly; only the tied names _save dropped may be missing.
+        sd = self.model.state_dict()
+        missing = sorted(set(load_result.missing_keys) - (set(sd) - set(unique_tensors(sd))))
+        if missing or load_result.unexpected_keys:
+            raise SpikevlaError(
+                f"train.resume: the checkpoint does not match the model (missing {missing[:3]}, "
+                f"unexpected {sorted(load_result.unexpected_keys)[:3]})"
+            )
+
     def log(self, logs: dict, *args, **kwargs) -> None:
         now = time.perf_counter()
         if "loss" in logs and self._t_last is not None:
@@ -102,6 +120,18 @@ class SaveAndStopCallback(TrainerCallback):
 
     def on_save(self, args, state, control, **kw):
         self.last = time.monotonic()
+
+
+def unique_tensors(state_dict: Mapping) -> dict:
+    """``state_dict`` without the later names of tensors that share storage with an earlier one."""
+    out, seen = {}, set()
+    for k, v in state_dict.items():
+        ptr = (v.untyped_storage().data_ptr(), v.storage_offset(), tuple(v.shape)) if v.numel() else None
+        if ptr is not None and ptr in seen:
+            continue
+        seen.add(ptr)
+        out[k] = v
+    return out
 
 
 def action_metrics(pred) -> dict[str, float]:

@@ -76,3 +76,47 @@ def test_resume_takes_the_latest_checkpoint_of_a_run(tmp_path) -> None:
     (ckpt / "model.safetensors").unlink()
     with pytest.raises(SpikevlaError, match=r"train.resume=.*checkpoint-10 has no model weights"):
         resolve_resume(str(ckpt))
+
+
+def test_tied_embeddings_checkpoint_and_resume(tokenizer, tmp_path) -> None:
+    """Trainer writes a VLA whose lm_head is embed_tokens (tie_word_embeddings) and resumes from it."""
+    import copy
+
+    import torch
+
+    from spikevla_cli.vla.build import build_vla
+    from spikevla_cli.vla.sft_dataset import Collator, SFTDataset
+    from spikevla_cli.vla.train import VLATrainer, training_args, unique_tensors
+    from tests.vla.conftest import TINY
+
+    spec = copy.deepcopy(TINY)
+    spec["llm"]["config"]["tie_word_embeddings"] = True
+    vla = build_vla(spec, tokenizer, seed=0)
+    llm = vla.llm
+    assert llm.lm_head.weight.data_ptr() == llm.model.embed_tokens.weight.data_ptr()
+    sd = vla.state_dict()
+    kept = unique_tensors(sd)
+    assert set(sd) - set(kept) == {"llm.lm_head.weight"}
+    frames = [np.zeros((2, 32, 32, 3), np.uint8)]
+    samples = {"frames": np.tile(np.array([-1, -1, 0, 1], np.int32), (8, 1)), "kind": np.ones(8, np.int8),
+               "repeat": np.ones(8, np.int8), "instruction": np.zeros(8, np.int32), "shard": np.zeros(8, np.int32)}  # fmt: skip
+    ds = SFTDataset(frames, samples, ["Walk to the lamp."], vla)
+    t = {"max_steps": 2, "epochs": 1, "lr": 1e-3, "batch_size": 4, "save_steps": 2, "eval_steps": None}
+
+    def trainer(steps: int) -> VLATrainer:
+        args = training_args({**t, "max_steps": steps}, tmp_path, "cpu", "fp32", False, 0)
+        return VLATrainer(
+            model=vla, args=args, train_dataset=ds, data_collator=Collator(tokenizer.pad_token_id)
+        )
+
+    trainer(2).train()
+    ckpt = tmp_path / "checkpoints" / "checkpoint-2"
+    assert (ckpt / "model.safetensors").is_file()
+    trainer(4).train(resume_from_checkpoint=str(ckpt))
+    assert llm.lm_head.weight.data_ptr() == llm.model.embed_tokens.weight.data_ptr()
+    assert torch.isfinite(llm.lm_head.weight).all()
+    from spikevla_cli.vla.model import NavilaVLA
+
+    back = NavilaVLA.from_pretrained(vla.save_pretrained(tmp_path / "vla"))
+    assert back.llm.lm_head.weight.data_ptr() == back.llm.model.embed_tokens.weight.data_ptr()
+    assert torch.equal(back.llm.lm_head.weight, llm.lm_head.weight)
