@@ -67,6 +67,43 @@ def test_failing_sweep_job_does_not_poison_the_sweep(
     assert status == {"99.0": "FINISHED", "parent": "FAILED"}
 
 
+@pytest.mark.parametrize(
+    "launcher",
+    [pytest.param([], id="basic"),
+     pytest.param(["hydra/launcher=joblib", "hydra.launcher.n_jobs=2"], id="joblib", marks=pytest.mark.slow)],
+)  # fmt: skip
+def test_a_job_failing_inside_its_run_is_failed_and_the_next_job_runs(
+    launcher: list[str], cli_overrides: list[str], mlflow_uri: str, capsys, tmp_path
+) -> None:
+    # Job 0's VLA checkpoint passes every start-up check (all files there) but its LLM weights are truncated:
+    # the run starts, loading fails inside it -> that child FAILED with a one-line error; job 1 runs to the end.
+    import shutil
+
+    from tests.conftest import REPO
+
+    bad = tmp_path / "truncated_vla"
+    shutil.copytree(REPO / "data" / "checkpoints" / "vla_embedded", bad)
+    weights = bad / "llm" / "model.safetensors"
+    weights.write_bytes(weights.read_bytes()[:300_000])
+    code = run_cli(["eval", "embedded", "-m", "agent=vla", f"agent.checkpoint={bad},data/checkpoints/vla_embedded",
+                    "eval.episodes=1", "benchmark.task.max_steps=5", "eval.progress=false", "eval.video_episodes=0",
+                    *launcher, *cli_overrides])  # fmt: skip
+    assert code == 2
+    err = capsys.readouterr().err
+    assert "1 of 2 sweep jobs failed" in err
+    if not launcher:  # loky workers' stderr is their own
+        assert f"spikevla eval embedded: error: agent.checkpoint={bad}: cannot load llm/" in err
+    client = MlflowClient(mlflow_uri)
+    runs = client.search_runs([client.get_experiment_by_name("spikevla-eval-vln").experiment_id])
+    (parent,) = [r for r in runs if r.data.tags.get("spikevla.sweep") == "parent"]
+    children = {r.data.params.get("agent.checkpoint"): r for r in runs if r is not parent}
+    assert parent.info.status == "FAILED"
+    assert children[str(bad)].info.status == "FAILED"
+    good = children["data/checkpoints/vla_embedded"]
+    assert good.info.status == "FINISHED" and good.data.metrics["episodes"] == 1
+    assert all(r.data.tags.get("mlflow.parentRunId") == parent.info.run_id for r in children.values())
+
+
 def test_shipped_slurm_launcher_config_composes() -> None:
     # conf/hydra/launcher/slurm.yaml: Hydra's submitit_slurm plugin with the documented spikevla settings
     from hydra import compose, initialize_config_module
