@@ -72,7 +72,7 @@ class VLAAgent:
         if not Path(path).is_dir():
             raise SpikevlaError(f"agent.checkpoint={checkpoint}: no such directory")
         if (Path(path) / sp.META).is_file():  # a `spikevla convert target=vla` output: load it as converted
-            self.vla = sp.load_converted(path, resolve_device(device))
+            self.vla = sp.load_converted(path, resolve_device(device), expect=settings)
         else:  # the ANN, its INT4 baseline, or SpikeVLA converted at start-up (or loaded from the cache)
             self.vla = sp.prepare(Path(path), settings, resolve_device(device), cache_dir, split)
         self.settings = settings

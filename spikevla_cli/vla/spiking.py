@@ -221,8 +221,14 @@ def save_converted(vla: NavilaVLA, s: SpikeSettings, source: str | Path, out: st
     return out
 
 
-def load_converted(path: str | Path, device: str | torch.device = "cpu") -> NavilaVLA:
-    """A VLA saved by :func:`save_converted` (the spiking modules rebuilt from the allow-listed classes)."""
+def load_converted(
+    path: str | Path, device: str | torch.device = "cpu", expect: SpikeSettings | None = None
+) -> NavilaVLA:
+    """A VLA saved by :func:`save_converted` (the spiking modules rebuilt from the allow-listed classes).
+
+    ``expect``: the run's settings; they must be the ones the directory was converted with (calibration data
+    aside), because the run's params are what the report labels its row by (``agent.spiking=false`` on a
+    converted directory would put a SpikeVLA in the ANN row)."""
     from spikevla_cli.snn import io as snn_io
     from spikevla_cli.vla.model import NavilaVLA
 
@@ -231,12 +237,38 @@ def load_converted(path: str | Path, device: str | torch.device = "cpu") -> Navi
         meta = json.loads((path / META).read_text())
     except (OSError, ValueError) as e:
         raise SpikevlaError(f"agent.checkpoint={path}: no readable {META} ({type(e).__name__})") from None
+    if expect is not None:
+        _check_settings(path, meta, expect)
     vla = NavilaVLA.from_pretrained(path / "vla", device=device)
     if "vision" in meta.get("modules", []):
         vla.vision = SpikingTower(snn_io.load(path / "tower", device=device), int(meta["timesteps"]))
     if "llm" in meta.get("modules", []):
         vla.llm = snn_io.load_spike_l(path / "llm", vla.llm)
     return vla.eval()
+
+
+def _check_settings(path: Path, meta: dict, s: SpikeSettings) -> None:
+    want = s.key()
+    if list(meta.get("modules", [])) != want["modules"] or not want["modules"]:
+        mods = ",".join(meta.get("modules", []))
+        raise SpikevlaError(
+            f"agent.checkpoint={path}: converted by spikevla convert target=vla with modules [{mods}], "
+            f"T={meta.get('timesteps')}; run it with agent.spiking=true 'agent.modules=[{mods}]' "
+            f"agent.timesteps={meta.get('timesteps')} (the run's params label its report row)"
+        )
+    for key in ("timesteps", "quant", "spike_l", "spike_v"):
+        have, need = meta.get(key), want[key]
+        if isinstance(need, dict):
+            diff = [k for k in need if k in (have or {}) and have[k] != need[k]]
+            if diff:
+                raise SpikevlaError(
+                    f"agent.checkpoint={path}: converted with {key}.{diff[0]}={have[diff[0]]}, "
+                    f"but this run sets agent.{key}.{diff[0]}={need[diff[0]]}"
+                )
+        elif have != need:
+            raise SpikevlaError(
+                f"agent.checkpoint={path}: converted with {key}={have}, this run sets agent.{key}={need}"
+            )
 
 
 def cache_key(checkpoint: Path, s: SpikeSettings) -> str:

@@ -3,6 +3,8 @@ the module ablation, INT4 baselines, energy by module, saving/reloading and the 
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 import torch
@@ -166,6 +168,20 @@ def test_convert_saves_reloads_and_answers_identically(tiny_vla, tmp_path) -> No
     visual = [v.encode_frames(probe["frames"]) for v in (snn, again)]
     assert torch.equal(*visual)
     assert snn.answer(probe["ids"], visual[0]) == again.answer(probe["ids"], visual[1])
+    # a run must say what it loads: its params label the report row
+    assert isinstance(sp.load_converted(out, expect=s).vision, sp.SpikingTower)
+    wrong = {
+        "agent.spiking=true 'agent.modules=[vision,llm]' agent.timesteps=8": sp.settings(spiking=False),
+        "converted with timesteps=8, this run sets agent.timesteps=16": sp.settings(
+            spiking=True, timesteps=16, spike_l={"merge_window": 4}
+        ),
+        "spike_l.merge_window=4, but this run sets agent.spike_l.merge_window=8": sp.settings(
+            spiking=True, timesteps=8
+        ),
+    }
+    for message, settings in wrong.items():
+        with pytest.raises(SpikevlaError, match=re.escape(message)):
+            sp.load_converted(out, expect=settings)
 
 
 def test_prepare_caches_the_conversion_by_checkpoint_and_settings(tiny_vla, tmp_path, monkeypatch) -> None:
