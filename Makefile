@@ -32,10 +32,12 @@ setup: system-deps
 system-deps:
 	bash scripts/install_system_deps.sh
 
-# The main job on the embedded default (<= 10 min on 2 CPU cores): Spike-V conversion -> VLN eval of the oracle and
-# the baselines on the embedded houses (discrete; legged with the shipped Spike-A walking) -> the shipped ANN VLA and
-# its shuffled-instruction twin and the SpikeVLA on the same first DEMO_VLA_EPISODES episodes -> Go2 tracking of the shipped ANN and
-# Spike-A -> `spikevla report` of exactly these runs (tag demo:<DEMO_ID>), printed and left in DEMO_OUT.
+# The main job on the embedded default (<= 10 min on 2 CPU cores): Spike-V conversion of the tiny tower -> Spike-L
+# (`convert target=vla`: Spike-V + Spike-L of the shipped VLA, cached for the evals) -> VLN eval of the oracle and the
+# baselines on the embedded houses (discrete; legged with the shipped Spike-A walking) -> the shipped ANN VLA, its
+# shuffled-instruction twin and the SpikeVLA on the same first DEMO_VLA_EPISODES episodes, then the VLA and SpikeVLA
+# legged -> Go2 tracking of the shipped ANN and Spike-A -> `spikevla report` of exactly these runs (tag
+# demo:<DEMO_ID>), printed and left in DEMO_OUT.
 DEMO_ID := $(shell date +%Y%m%d-%H%M%S)
 DEMO_OUT ?= outputs/demo/report
 # legged VLN episodes (the Go2 walks each action at 50 Hz in MuJoCo)
@@ -45,20 +47,29 @@ DEMO_GO2_EPISODES ?= 8
 # agent=vla episodes (the first N of val_unseen) and their step cap (VLN-CE's is 500; the report marks capped rows)
 DEMO_VLA_EPISODES ?= 8
 DEMO_VLA_MAX_STEPS ?= 100
+# legged agent=vla / spikevla episodes and their decision cap (each decision walks up to 1.5 s of 50 Hz control)
+DEMO_VLA_LEGGED_EPISODES ?= 2
+DEMO_VLA_LEGGED_MAX_STEPS ?= 40
 DEMO_TAG = ++tracking.tags.demo=$(DEMO_ID)
-DEMO_VLA = $(BIN)/spikevla eval embedded agent=vla eval.episodes=$(DEMO_VLA_EPISODES) \
+DEMO_VLA = $(BIN)/spikevla eval embedded eval.episodes=$(DEMO_VLA_EPISODES) \
 	benchmark.task.max_steps=$(DEMO_VLA_MAX_STEPS) eval.progress=false eval.video_episodes=0 $(DEMO_TAG)
 demo:
 	$(BIN)/spikevla convert $(DEMO_TAG)
+	# Spike-L: Spike-V + Spike-L of the shipped VLA (T=16), compared with the ANN on held-out train prompts; saved
+	# as artifact spike_vla and into agent.cache_dir, where every agent=spikevla eval below loads it
+	$(BIN)/spikevla convert target=vla progress=false $(DEMO_TAG)
 	# blind baselines read no image: backend.render=false skips the RGB render of every step (same metrics)
 	$(BIN)/spikevla eval embedded experiment=paper_tables12_embedded backend.render=false eval.video_episodes=0 \
 		eval.progress=false $(DEMO_TAG)
 	$(BIN)/spikevla eval embedded experiment=paper_table3_legged hydra.sweeper.params.agent=oracle eval.episodes=$(DEMO_LEGGED_EPISODES) eval.progress=false $(DEMO_TAG)
-	$(DEMO_VLA)
-	$(DEMO_VLA) agent.instructions=shuffled
-	# SpikeVLA (Spike-V on the tower + Spike-L on the LLM, T=16; converted at start-up from train-episode calibration
-	# prompts, then cached) on the same episodes
-	$(DEMO_VLA) agent.spiking=true "agent.modules=[vision,llm]" agent.timesteps=16
+	$(DEMO_VLA) agent=vla
+	$(DEMO_VLA) agent=vla agent.instructions=shuffled
+	# SpikeVLA (Spike-V on the tower + Spike-L on the LLM, T=16: the conversion above) on the same episodes
+	$(DEMO_VLA) agent=spikevla
+	# the VLA and SpikeVLA walked by the Go2 (tab:table3's VLA rows), one multirun
+	$(BIN)/spikevla eval embedded experiment=paper_table3_legged hydra.sweeper.params.agent=vla,spikevla \
+		eval.episodes=$(DEMO_VLA_LEGGED_EPISODES) benchmark.task.max_steps=$(DEMO_VLA_LEGGED_MAX_STEPS) \
+		eval.video_episodes=0 eval.progress=false $(DEMO_TAG)
 	$(BIN)/spikevla eval go2 experiment=paper_table4 eval.episodes=$(DEMO_GO2_EPISODES) eval.video=false $(DEMO_TAG)
 	$(BIN)/spikevla report report.tag=demo:$(DEMO_ID) report.out=$(DEMO_OUT)
 

@@ -98,7 +98,7 @@ PAPER_RUNS = {
             "experiment=paper_table3_legged",
             "debug=eval_vln",
             "eval.episodes=1",
-            "hydra.sweeper.params.agent=oracle",
+            "benchmark.task.max_steps=8",  # every agent of the sweep, the VLA and SpikeVLA included
         ],
         0,
         "",

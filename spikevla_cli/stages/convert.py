@@ -2,7 +2,8 @@
 
 ``target=vla``: SpikeVLA from a fine-tuned VLA (``agent.checkpoint``): Spike-V on its tower, Spike-L on its LLM
 (``agent.modules``, ``agent.timesteps``, ``spike_l.*`` / ``agent.spike_l.*``), calibrated on train episodes,
-compared with the ANN on held-out train prompts and saved as artifact ``spike_vla`` (:func:`run_vla`).
+compared with the ANN on held-out train prompts and saved as artifact ``spike_vla`` and into ``agent.cache_dir``,
+where ``spikevla eval ... agent.spiking=true`` of the same checkpoint and settings finds it (:func:`run_vla`).
 
 Life cycle: build the tower and the disjoint calibration/evaluation images -> calibrate thresholds and convert
 (snn/converter.py) -> run the ANN and ONE causal spiking run at T_max = max(snn.timesteps) per evaluation batch
@@ -129,6 +130,9 @@ def run_vla(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     vla = sp.convert_vla(copy.deepcopy(ann), s, cal)
     metrics = {"calibration_s": time.perf_counter() - t0, "calibration_prompts": float(len(cal))}
     out = sp.save_converted(vla, s, path, Path(tracker.output_dir) / "spike_vla")
+    if a.get("cache_dir"):  # evals of this checkpoint with these settings (agent.spiking=true) load it from there
+        cached = sp.save_converted(vla, s, path, Path(str(a.cache_dir)).expanduser() / sp.cache_key(path, s))
+        print(f"SpikeVLA cached for spikevla eval ... agent.spiking=true: {cached}")
     again = sp.load_converted(out, ann.device)
     probe = held[0]
     metrics["reload_max_abs_diff"] = float(

@@ -152,13 +152,25 @@ def test_full_embedded_default(cli_overrides, mlflow_uri) -> None:
 
 @pytest.mark.slow
 def test_target_vla_converts_the_shipped_vla_and_compares_on_held_out_prompts(
-    cli_overrides, mlflow_uri
+    cli_overrides, mlflow_uri, tmp_path, monkeypatch
 ) -> None:
     """`spikevla convert target=vla`: Spike-V + Spike-L of data/checkpoints/vla_embedded, calibrated on 1 train
-    episode, compared with the ANN on the next one (about a minute on 2 cores)."""
-    args = ["convert", "target=vla", "agent.calibration.episodes=1", "agent.calibration.samples_per_episode=2",
-            "holdout_episodes=1"]  # fmt: skip
+    episode, compared with the ANN on the next one (about a minute on 2 cores); then `eval ... agent=spikevla`
+    with the same settings loads that conversion from agent.cache_dir instead of converting again."""
+    cal = ["agent.calibration.episodes=1", "agent.calibration.samples_per_episode=2",
+           f"agent.cache_dir={tmp_path / 'cache'}"]  # fmt: skip
+    args = ["convert", "target=vla", *cal, "holdout_episodes=1"]
     assert run_cli([*args, *cli_overrides]) == 0
+    assert len(list((tmp_path / "cache").iterdir())) == 1
+    from spikevla_cli.vla import spiking as sp
+
+    def no_conversion(*a, **k):
+        raise AssertionError("eval converted again instead of loading the cache")
+
+    monkeypatch.setattr(sp, "convert_vla", no_conversion)
+    over = [o.replace("/run", "/eval") for o in cli_overrides]
+    vln = ["eval.episodes=1", "benchmark.task.max_steps=2", "eval.progress=false", "eval.video_episodes=0"]
+    assert run_cli(["eval", "embedded", "agent=spikevla", *cal, *vln, *over]) == 0
     client = MlflowClient(mlflow_uri)
     run = _run(client)
     m = run.data.metrics
