@@ -94,6 +94,10 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     bench = load_benchmark(cfg.benchmark)
     episodes, scenes_dir = select(bench.episodes, cfg.eval.episodes), bench.scenes_dir
     metrics_kw = metrics_kwargs(cfg)
+    if cfg.agent.get("name") == "vla":
+        from spikevla_cli.vla.actions import check_primitives
+
+        check_primitives(cfg.benchmark.task.forward_step, cfg.benchmark.task.turn_angle, "benchmark.task")
     agent = build_agent(cfg.agent)
     if hasattr(agent, "prepare"):  # agents that learn from the train split (blind_prior)
         agent.prepare(bench.data_dir, bench.scenes_dir)

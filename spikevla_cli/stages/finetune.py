@@ -45,6 +45,10 @@ def check(cfg: DictConfig) -> None:
     if cfg.train.max_steps is not None and int(cfg.train.max_steps) < 1:
         raise SpikevlaError(f"train.max_steps={cfg.train.max_steps}: must be >= 1 (or null: train.epochs)")
     _switch(cfg.train.lora, "train.lora")
+    if cfg.data.name == "embedded":
+        from spikevla_cli.vla.actions import check_primitives
+
+        check_primitives(cfg.data.sensor.forward_step, cfg.data.sensor.turn_angle, "data.sensor")
     from spikevla_cli.vln.benchmark import resolve_path
 
     for key in ("model.init", "data.dagger.policy"):  # a DAgger round's inputs exist before anything renders

@@ -33,6 +33,22 @@ _LEFT = re.compile(r"turn left(?:\s+(\d+)\s*degree)?", re.I)
 _RIGHT = re.compile(r"turn right(?:\s+(\d+)\s*degree)?", re.I)
 
 
+def check_primitives(forward_step_m: float, turn_angle_deg: float, where: str) -> None:
+    """The simulator's primitives must be the ones the action text counts in (25 cm, 15 deg): else "move forward
+    75 cm" would walk 3 x ``forward_step`` and the VLA's distances and angles would silently be wrong.
+    ``where`` names the config section (``benchmark.task``, ``data.sensor``) in the error."""
+    from spikevla_cli.errors import SpikevlaError
+
+    if round(float(forward_step_m) * 100, 6) != STEP_CM:
+        raise SpikevlaError(
+            f"{where}.forward_step={forward_step_m}: the VLA's actions are multiples of {STEP_CM} cm (NaVILA, VLN-CE)"
+        )
+    if float(turn_angle_deg) != TURN_DEG:
+        raise SpikevlaError(
+            f"{where}.turn_angle={turn_angle_deg}: the VLA's turns are multiples of {TURN_DEG} degrees (NaVILA, VLN-CE)"
+        )
+
+
 @dataclass(frozen=True)
 class NavAction:
     """One VLA decision. ``kind`` in stop/forward/left/right, ``repeat`` primitives (1..3; 0 for stop)."""

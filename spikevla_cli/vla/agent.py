@@ -113,7 +113,7 @@ class VLAAgent:
         self.last_text = ""
 
     def act(self, observations: dict) -> int:
-        from spikevla_cli.vla.model import resize_uint8
+        from spikevla_cli.vla.frames import resize_uint8
 
         if "rgb" not in observations:
             raise SpikevlaError("agent=vla: the backend gives no rgb observation (set backend.render=true)")

@@ -61,7 +61,7 @@ class VLAMeter:
     def per_frame(self) -> tuple[float, float]:
         """(ANN tower MACs, projector MACs incl. LayerNorm/GELU) of one frame, measured once."""
         if self._per_frame is None:
-            from spikevla_cli.vla.model import preprocess
+            from spikevla_cli.vla.frames import preprocess
 
             s, vla = self.vla.meta.image_size, self.vla
             px = preprocess(torch.zeros(1, s, s, 3, dtype=torch.uint8, device=vla.device), s)

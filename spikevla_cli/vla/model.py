@@ -27,6 +27,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.vla.frames import preprocess
 from spikevla_cli.vla.prompt import IGNORE, IMAGE_ID, NAVILA_PROMPT
 
 
@@ -105,28 +106,6 @@ def tokens_per_frame(image_size: int, patch_size: int) -> int:
     if g < 1:
         raise SpikevlaError(f"model.image_size={image_size}: smaller than one {patch_size} px patch")
     return ((g + 1) // 2) ** 2
-
-
-def preprocess(frames: torch.Tensor, size: int) -> torch.Tensor:
-    """uint8 ``(N, H, W, 3)`` or ``(N, 3, H, W)`` -> SigLIP input ``(N, 3, size, size)`` in [-1, 1].
-
-    Resize: bilinear with antialiasing (what a SigLIP processor's resize does); the SFT cache stores frames
-    already at ``size`` through this same function, so training and closed loop see identical pixels.
-    """
-    if frames.shape[-1] == 3 and frames.shape[1] != 3:
-        frames = frames.permute(0, 3, 1, 2)
-    x = frames.float() / 255.0
-    if x.shape[-1] != size or x.shape[-2] != size:
-        x = F.interpolate(x, size=(size, size), mode="bilinear", antialias=True, align_corners=False)
-    return (x - 0.5) / 0.5  # SigLIP image_mean = image_std = 0.5
-
-
-def resize_uint8(frame, size: int) -> torch.Tensor:
-    """One RGB frame ``(H, W, 3)`` uint8 -> ``(size, size, 3)`` uint8 through :func:`preprocess`'s resize."""
-    t = torch.as_tensor(frame)[None].permute(0, 3, 1, 2).float() / 255.0
-    if t.shape[-1] != size or t.shape[-2] != size:
-        t = F.interpolate(t, size=(size, size), mode="bilinear", antialias=True, align_corners=False)
-    return (t[0].permute(1, 2, 0) * 255.0).round().clamp(0, 255).to(torch.uint8)
 
 
 class NavilaVLA(nn.Module):

@@ -26,7 +26,7 @@ import numpy as np
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vla.actions import KINDS, MAX_REPEAT, STOP, NavAction, merge_primitives
-from spikevla_cli.vla.model import resize_uint8
+from spikevla_cli.vla.frames import resize_uint8
 from spikevla_cli.vla.prompt import history_indices
 
 log = logging.getLogger(__name__)

@@ -172,7 +172,7 @@ def convert_vla(vla: NavilaVLA, s: SpikeSettings, samples: list[dict]) -> Navila
     from spikevla_cli.snn.converter import convert
     from spikevla_cli.snn.spike_l import convert_llm
     from spikevla_cli.snn.spike_l.quant import quantize_int4
-    from spikevla_cli.vla.model import preprocess
+    from spikevla_cli.vla.frames import preprocess
 
     if not samples:
         raise SpikevlaError("agent.calibration.episodes: zero calibration samples")

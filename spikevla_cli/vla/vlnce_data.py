@@ -16,7 +16,8 @@ import torch
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vla.actions import NavAction, parse_action
-from spikevla_cli.vla.model import NavilaVLA, resize_uint8
+from spikevla_cli.vla.frames import resize_uint8
+from spikevla_cli.vla.model import NavilaVLA
 from spikevla_cli.vla.prompt import IGNORE, answer_ids, build_ids, history_indices, mirror_text
 
 

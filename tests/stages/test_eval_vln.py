@@ -153,3 +153,9 @@ def test_eval_vla_bad_spiking_keys_are_one_line_exit_2(cli_overrides, capsys) ->
         err = capsys.readouterr().err
         lines = [x for x in err.splitlines() if "error:" in x]
         assert len(lines) == 1 and message in lines[0] and "Traceback" not in err
+
+
+def test_eval_vla_refuses_primitives_its_action_text_does_not_count_in(cli_overrides, capsys) -> None:
+    assert run_cli(["eval", "embedded", "agent=vla", "benchmark.task.forward_step=0.5", *cli_overrides]) == 2
+    err = capsys.readouterr().err
+    assert "error: benchmark.task.forward_step=0.5: the VLA's actions are multiples of 25 cm" in err
