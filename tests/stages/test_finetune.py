@@ -84,8 +84,14 @@ def test_bad_input_is_one_line_through_the_cli(cli_overrides, capsys) -> None:
         ("train.resume=/nonexistent/run", "train.resume=/nonexistent/run: no checkpoint"),
         ("data.episodes=0", "data.episodes=0: must be >= 1"),
         ("data=vlnce", "data.root=null"),
-        ("data.sensor.forward_step=0.3", "data.sensor.forward_step=0.3: the VLA's actions are multiples of 25 cm"),
-        ("data.sensor.turn_angle=30", "data.sensor.turn_angle=30: the VLA's turns are multiples of 15 degrees"),
+        (
+            "data.sensor.forward_step=0.3",
+            "data.sensor.forward_step=0.3: the VLA's actions are multiples of 25 cm",
+        ),
+        (
+            "data.sensor.turn_angle=30",
+            "data.sensor.turn_angle=30: the VLA's turns are multiples of 15 degrees",
+        ),
     ],
 )
 def test_bad_values_are_rejected_before_compute(override: str, message: str) -> None:
