@@ -12,7 +12,7 @@ not a running mean of per-batch quantiles.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
 import torch
@@ -83,7 +83,7 @@ def neurons_of(model: nn.Module) -> list[DiffNeuron]:
 
 def calibrate(
     model: nn.Module,
-    run_batch,
+    run_batch: Callable,
     batches: Sequence | Iterable,
     spec: CalibrationSpec,
     progress: bool = True,

@@ -182,7 +182,7 @@ def convert(
     model: nn.Module,
     calibration_batches: Sequence | Iterable,
     cfg: ConversionConfig | None = None,
-    example=None,
+    example: object = None,
     progress: bool = True,
     seed: int = 0,
 ) -> SpikingModel:
@@ -215,7 +215,7 @@ def convert(
     return snn
 
 
-def check_converted(snn: SpikingModel, example, allowed: Iterable[str] = ()) -> None:
+def check_converted(snn: SpikingModel, example: object, allowed: Iterable[str] = ()) -> None:
     """Run one short spiking pass (T=1, first sample) and fail on ops left outside converted units."""
     args, kwargs = SpikingModel.as_call(example)
     args, kwargs = [first_sample(a) for a in args], {k: first_sample(v) for k, v in kwargs.items()}

@@ -13,7 +13,7 @@ SpikeVLA (Spike-V tower and/or Spike-L LLM, ``agent.modules``), ``agent.quant`` 
 from __future__ import annotations
 
 import logging
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -30,7 +30,9 @@ if TYPE_CHECKING:
 log = logging.getLogger(__name__)
 
 
-def visual_tokens(idx: list[int], frames, cache: dict, encode, black) -> tuple[torch.Tensor, int]:
+def visual_tokens(
+    idx: list[int], frames: Sequence, cache: dict, encode: Callable, black: Callable
+) -> tuple[torch.Tensor, int]:
     """Visual tokens ``(len(idx), T, D)`` of frames ``idx`` (``-1``: ``black()``), with the number of tower calls.
 
     ``cache`` maps a frame index to its tokens; the frames never seen go through ``encode`` in one call, so each

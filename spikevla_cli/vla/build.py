@@ -10,6 +10,7 @@ tower from ``model.vision.name_or_path`` (NaVILA: ``google/siglip-so400m-patch14
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
+from typing import TYPE_CHECKING
 
 import torch
 from omegaconf import DictConfig, OmegaConf
@@ -18,6 +19,9 @@ from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.runtime import dtype_of
 from spikevla_cli.vla.model import MlpDownsampleProjector, NavilaVLA, VLAMeta, _dtype_kw, tokens_per_frame
 from spikevla_cli.vla.prompt import NAVILA_PROMPT
+
+if TYPE_CHECKING:
+    from transformers import PreTrainedTokenizerBase
 
 
 def _plain(c) -> dict:
@@ -69,7 +73,7 @@ def _llm(m: Mapping, tokenizer, seed: int, dtype: torch.dtype):
         return LlamaForCausalLM(conf).to(dtype)
 
 
-def build_tokenizer(m: Mapping, corpus: Iterable[str]):
+def build_tokenizer(m: Mapping, corpus: Iterable[str]) -> PreTrainedTokenizerBase:
     """The LLM checkpoint's tokenizer, or one trained on ``corpus`` (instructions + prompt + actions)."""
     from spikevla_cli.vla.tokenizer import load_tokenizer, train_tokenizer
 
@@ -80,7 +84,9 @@ def build_tokenizer(m: Mapping, corpus: Iterable[str]):
     return train_tokenizer(corpus, int(tk.get("vocab_size", 2048)), int(tk.get("max_token_length", 16)))
 
 
-def build_vla(model_cfg: Mapping, tokenizer, seed: int = 0, precision: str = "fp32") -> NavilaVLA:
+def build_vla(
+    model_cfg: Mapping, tokenizer: PreTrainedTokenizerBase, seed: int = 0, precision: str = "fp32"
+) -> NavilaVLA:
     """A fresh VLA for SFT (``model`` group of conf/finetune)."""
     m = _plain(model_cfg)
     frames, size = int(m["frames"]), int(m["image_size"])

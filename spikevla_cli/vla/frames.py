@@ -5,6 +5,7 @@ One resize for the SFT cache, the closed loop and calibration, so training and e
 
 from __future__ import annotations
 
+import numpy as np
 import torch
 import torch.nn.functional as F
 
@@ -23,7 +24,7 @@ def preprocess(frames: torch.Tensor, size: int) -> torch.Tensor:
     return (x - 0.5) / 0.5  # SigLIP image_mean = image_std = 0.5
 
 
-def resize_uint8(frame, size: int) -> torch.Tensor:
+def resize_uint8(frame: np.ndarray | torch.Tensor, size: int) -> torch.Tensor:
     """One RGB frame ``(H, W, 3)`` uint8 -> ``(size, size, 3)`` uint8 through :func:`preprocess`'s resize."""
     t = torch.as_tensor(frame)[None].permute(0, 3, 1, 2).float() / 255.0
     if t.shape[-1] != size or t.shape[-2] != size:

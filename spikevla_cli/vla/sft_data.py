@@ -21,8 +21,13 @@ import logging
 import zipfile
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from spikevla_cli.vln.dataset import VLNEpisode
+    from spikevla_cli.vln.embedded.sim import DiscreteSim
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vla.actions import KINDS, MAX_REPEAT, STOP, NavAction, merge_primitives
@@ -33,7 +38,7 @@ log = logging.getLogger(__name__)
 CACHE_VERSION = "sft-v1"
 
 
-def oracle_action(sim, max_repeat: int = MAX_REPEAT) -> NavAction:
+def oracle_action(sim: DiscreteSim, max_repeat: int = MAX_REPEAT) -> NavAction:
     """The oracle's next merged action at the simulator's pose (the pose is restored afterwards)."""
     uv, heading, collided = sim.uv.copy(), sim.heading, sim.collided
     render, sensor = sim.cfg.render, sim.cfg.shortest_path_sensor
@@ -50,7 +55,9 @@ def oracle_action(sim, max_repeat: int = MAX_REPEAT) -> NavAction:
     return NavAction(KINDS[a0], 0 if a0 == STOP else n)
 
 
-def replay(sim, episode, image_size: int, frames: int) -> tuple[list, list[tuple[list[int], NavAction]]]:
+def replay(
+    sim: DiscreteSim, episode: VLNEpisode, image_size: int, frames: int
+) -> tuple[list, list[tuple[list[int], NavAction]]]:
     """NaVILA's recipe on a ground-truth episode: its actions merged, its frames rendered (no oracle calls)."""
     obs = sim.reset(episode)
     seen = [resize_uint8(obs["rgb"], image_size).numpy()]
@@ -66,7 +73,7 @@ def replay(sim, episode, image_size: int, frames: int) -> tuple[list, list[tuple
 
 
 def rollout(
-    sim, episode, image_size: int, frames: int, noise: float, rng: np.random.Generator, max_steps: int = 500,
+    sim: DiscreteSim, episode: VLNEpisode, image_size: int, frames: int, noise: float, rng: np.random.Generator, max_steps: int = 500,
     policy: Callable | None = None,
 ) -> tuple[list, list[tuple[list[int], NavAction]]]:  # fmt: skip
     """One labelled rollout: (frames ``(S, S, 3)`` uint8, [(frame indices, oracle label)]).

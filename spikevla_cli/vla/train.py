@@ -16,7 +16,7 @@ from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
-from transformers import Trainer, TrainerCallback, TrainingArguments
+from transformers import EvalPrediction, Trainer, TrainerCallback, TrainingArguments
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vla.actions import KINDS
@@ -134,7 +134,7 @@ def unique_tensors(state_dict: Mapping) -> dict:
     return out
 
 
-def action_metrics(pred) -> dict[str, float]:
+def action_metrics(pred: EvalPrediction) -> dict[str, float]:
     """``eval/action_accuracy`` overall and per action kind from the model's ``(correct, kind)`` rows."""
     stats = np.asarray(pred.predictions).reshape(-1, 2)
     correct, kind = stats[:, 0], stats[:, 1].round().astype(int)
@@ -145,7 +145,7 @@ def action_metrics(pred) -> dict[str, float]:
     return out
 
 
-def resolve_resume(resume) -> str | None:
+def resolve_resume(resume: str | Path | None) -> str | None:
     """``train.resume`` = a checkpoint dir or a run dir (its latest complete ``checkpoints/checkpoint-*``).
 
     In a run dir a checkpoint a kill -9 cut short (unreadable trainer state, no weights) is passed over for the
@@ -187,7 +187,9 @@ def _incomplete(ckpt: Path) -> str | None:
     return None
 
 
-def training_args(t: Mapping, out_dir: Path, device: str, precision: str, progress: bool, seed: int):
+def training_args(
+    t: Mapping, out_dir: Path, device: str, precision: str, progress: bool, seed: int
+) -> TrainingArguments:
     """``TrainingArguments`` from the ``train`` group (cosine schedule, 3 % warm-up, wd 0 as NaVILA's SFT)."""
     epochs = float(t["epochs"])
     kw = dict(

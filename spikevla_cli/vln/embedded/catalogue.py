@@ -7,6 +7,11 @@ fine: the paint is always said with "walls").
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import numpy as np
+
 HALLWAY = "hallway"
 # (kind, relative frequency) of the rooms off the hallway; a house always has one living room and one kitchen
 ROOM_KINDS = [
@@ -77,6 +82,6 @@ _FLOORS = {
 }  # fmt: skip
 
 
-def floor_material(kind: str, rng) -> str:
+def floor_material(kind: str, rng: np.random.Generator) -> str:
     options = _FLOORS.get(kind, ["wood", "dark wood"])
     return options[int(rng.integers(len(options)))]

@@ -21,6 +21,7 @@ ground-truth ``locations``/``actions`` are the shortest-path follower run throug
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
@@ -116,7 +117,7 @@ def _start_heading(graph, p: np.ndarray, rng) -> float | None:
     return None
 
 
-def sample_pair(g, house: House, rng, spec: EmbeddedSpec):
+def sample_pair(g: object, house: House, rng: np.random.Generator, spec: EmbeddedSpec) -> tuple | None:
     """One draw of (start, goal, goal furniture or None, geodesic, start heading), or None if rejected."""
     goal_room = house.rooms[int(rng.integers(len(house.rooms)))]
     here = [o for o in house.landmarks if o.room == goal_room.name]
@@ -132,7 +133,9 @@ def sample_pair(g, house: House, rng, spec: EmbeddedSpec):
     return None if heading is None else (start, goal, ob, d, heading)
 
 
-def rollout_follower(sim: DiscreteSim, ep: VLNEpisode, max_steps: int):
+def rollout_follower(
+    sim: DiscreteSim, ep: VLNEpisode, max_steps: int
+) -> tuple[list, list[int], list[float], bool]:
     """Run the shortest-path sensor's actions; (deduped positions, actions, plan headings per position, reached)."""
     obs = sim.reset(ep)
     locs, acts, heads = [sim.position.tolist()], [], [sim.heading]
@@ -262,7 +265,7 @@ def split_plan(split: str, spec: EmbeddedSpec, episodes: int | None = None) -> l
     return plan
 
 
-def generate(out_dir: str | Path, spec: EmbeddedSpec | None = None, splits=("train", "val_seen", "val_unseen"),
+def generate(out_dir: str | Path, spec: EmbeddedSpec | None = None, splits: Sequence[str] = ("train", "val_seen", "val_unseen"),
              episodes: int | None = None, workers: int = 1) -> dict[str, int]:  # fmt: skip
     """Write the embedded benchmark's ``splits``; returns ``{split: episode count}``. Deterministic in the args."""
     spec = spec or EmbeddedSpec()
