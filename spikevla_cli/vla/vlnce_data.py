@@ -85,7 +85,7 @@ class VLNCEDataset(torch.utils.data.Dataset):
         if not p.is_relative_to(self.root.resolve()):  # a file is data: its paths stay inside data.root
             raise SpikevlaError(f"data.root={self.root}: frame {rel} resolves outside the data root")
         try:
-            img = np.asarray(Image.open(p).convert("RGB"))
+            img = np.array(Image.open(p).convert("RGB"))  # writable: torch wraps it without a copy
         except OSError as e:
             raise SpikevlaError(f"data.root={self.root}: cannot read frame {rel} ({e})") from None
         return resize_uint8(img, self.vla.meta.image_size).numpy()
