@@ -67,7 +67,7 @@ demo:
 	# SpikeVLA (Spike-V on the tower + Spike-L on the LLM, T=16: the conversion above) on the same episodes
 	$(DEMO_VLA) agent=spikevla
 	# the VLA and SpikeVLA walked by the Go2 (tab:table3's VLA rows), one multirun
-	$(BIN)/spikevla eval embedded experiment=paper_table3_legged hydra.sweeper.params.agent=vla,spikevla \
+	$(BIN)/spikevla eval embedded experiment=paper_table3_legged agent=vla,spikevla \
 		eval.episodes=$(DEMO_VLA_LEGGED_EPISODES) benchmark.task.max_steps=$(DEMO_VLA_LEGGED_MAX_STEPS) \
 		eval.video_episodes=0 eval.progress=false $(DEMO_TAG)
 	$(BIN)/spikevla eval go2 experiment=paper_table4 eval.episodes=$(DEMO_GO2_EPISODES) eval.video=false $(DEMO_TAG)
