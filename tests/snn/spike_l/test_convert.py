@@ -11,6 +11,7 @@ from tests.snn.spike_l.conftest import batches, tiny_llm
 
 
 def _rel_err(a, b):
+    a, b = a.detach(), b.detach()
     return float((a - b).pow(2).mean() / b.pow(2).mean())
 
 
