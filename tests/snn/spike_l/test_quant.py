@@ -22,8 +22,10 @@ def test_rtn_and_gptq_quantise_block_linears_only(llama):
     for q in (rtn, gptq):
         _levels_ok(q)
         assert torch.equal(q.lm_head.weight, llama.lm_head.weight)
-    ref = [llama(input_ids=b["input_ids"]).logits for b in cal]
+    with torch.no_grad():
+        ref = [llama(input_ids=b["input_ids"]).logits for b in cal]
 
+    @torch.no_grad()
     def err(m):
         return sum(
             float((m(input_ids=b["input_ids"]).logits - r).pow(2).mean())
