@@ -130,9 +130,8 @@ def run_vla(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     vla = sp.convert_vla(copy.deepcopy(ann), s, cal)
     metrics = {"calibration_s": time.perf_counter() - t0, "calibration_prompts": float(len(cal))}
     out = sp.save_converted(vla, s, path, Path(tracker.output_dir) / "spike_vla")
-    if a.get(
-        "cache_dir"
-    ):  # evals of this checkpoint with these settings (agent.spiking=true) load it from there
+    # evals of this checkpoint with these settings (agent.spiking=true) load it from agent.cache_dir
+    if a.get("cache_dir"):
         cached = sp.save_converted(vla, s, path, Path(str(a.cache_dir)).expanduser() / sp.cache_key(path, s))
         print(f"SpikeVLA cached for spikevla eval ... agent.spiking=true: {cached}")
     again = sp.load_converted(out, ann.device)

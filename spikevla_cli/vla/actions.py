@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 STOP, FORWARD, LEFT, RIGHT = 0, 1, 2, 3  # VLN-CE action ids
 KINDS = ("stop", "forward", "left", "right")  # index = VLN-CE action id
+MIRRORED = {"left": "right", "right": "left"}  # a kind (or word) in the left-right mirrored scene
 STEP_CM, TURN_DEG = 25, 15  # one VLN-CE primitive: FORWARD_STEP_SIZE 0.25 m, TURN_ANGLE 15 deg
 MAX_REPEAT = 3  # NaVILA merges up to 3 primitives: 25/50/75 cm, 15/30/45 deg
 FORWARD_SPEED = 0.5  # m/s, NaVILA-Bench get_vel_command
@@ -69,6 +70,10 @@ class NavAction:
     @property
     def units(self) -> str:
         return {"forward": "cm", "left": "degrees", "right": "degrees"}.get(self.kind, "")
+
+    def mirrored(self) -> NavAction:
+        """The same decision in the left-right mirrored scene (left <-> right)."""
+        return NavAction(MIRRORED.get(self.kind, self.kind), self.repeat, self.valid)
 
     @property
     def primitives(self) -> list[int]:

@@ -13,6 +13,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from spikevla_cli.vla.actions import MIRRORED
+
 if TYPE_CHECKING:
     from transformers import PreTrainedTokenizerBase
 
@@ -67,7 +69,6 @@ def answer_ids(tokenizer: PreTrainedTokenizerBase, text: str) -> list[int]:
 
 
 _LR = re.compile(r"\b(left|right)\b", re.I)
-_SWAP = {"left": "right", "right": "left"}
 
 
 def mirror_text(text: str) -> str:
@@ -75,7 +76,7 @@ def mirror_text(text: str) -> str:
     too: rare in navigation instructions, and then a noisy sample, not a wrong label."""
 
     def swap(m: re.Match) -> str:
-        w = _SWAP[m.group(0).lower()]
+        w = MIRRORED[m.group(0).lower()]
         return w.capitalize() if m.group(0)[0].isupper() else w
 
     return _LR.sub(swap, text)

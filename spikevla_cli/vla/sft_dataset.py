@@ -17,10 +17,10 @@ from collections.abc import Sequence
 import numpy as np
 import torch
 
-from spikevla_cli.vla.actions import KINDS, NavAction
+from spikevla_cli.vla.actions import KINDS, MIRRORED, NavAction
 from spikevla_cli.vla.prompt import IGNORE, answer_ids, build_ids, mirror_text
 
-_MIRROR_KIND = {KINDS.index("left"): KINDS.index("right"), KINDS.index("right"): KINDS.index("left")}
+_MIRROR_KIND = np.array([KINDS.index(MIRRORED.get(k, k)) for k in KINDS])  # kind id -> its mirrored kind id
 
 
 class SFTDataset(torch.utils.data.Dataset):
@@ -71,14 +71,12 @@ class SFTDataset(torch.utils.data.Dataset):
 
     def kind_counts(self) -> dict[str, int]:
         k = self.s["kind"][self.index].astype(int)
-        lr = np.array([KINDS.index("left"), KINDS.index("right")])
-        turn = self.mirrored & np.isin(k, lr)
-        k[turn] = lr.sum() - k[turn]  # left <-> right
+        k = np.where(self.mirrored, _MIRROR_KIND[k], k)
         return {name: int((k == i).sum()) for i, name in enumerate(KINDS)}
 
     def _kind(self, i: int) -> int:
         k = int(self.s["kind"][int(self.index[i])])
-        return _MIRROR_KIND.get(k, k) if self.mirrored[i] else k
+        return int(_MIRROR_KIND[k]) if self.mirrored[i] else k
 
     def __getitem__(self, i: int) -> dict:
         j, m = int(self.index[i]), bool(self.mirrored[i])

@@ -67,9 +67,7 @@ class VLNCEDataset(torch.utils.data.Dataset):
     def _action(self, i: int) -> NavAction:
         j, m = self.index[i]
         act = parse_action(str(self.records[j]["a"]))
-        if m and act.kind in ("left", "right"):
-            act = NavAction("right" if act.kind == "left" else "left", act.repeat)
-        return act
+        return act.mirrored() if m else act
 
     def kind_counts(self) -> dict[str, int]:
         out: dict[str, int] = {}
