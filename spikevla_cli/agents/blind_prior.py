@@ -24,11 +24,10 @@ from spikevla_cli.vln.embedded.house import House
 from spikevla_cli.vln.embedded.sim import resolve_scene
 from spikevla_cli.vln.frames import heading_of_yaw, quat_to_yaw, to_plan
 
-NEAR = 1.3  # m: a goal this close to a piece of furniture counts as "at" it
 
-
-def _at(house: House, p: np.ndarray):
-    best, bd = None, NEAR
+def _at(house: House, p: np.ndarray, near: float):
+    """The piece of furniture whose footprint edge is nearest ``p`` and closer than ``near`` (m), else None."""
+    best, bd = None, near
     for o in house.landmarks:
         d = float(np.linalg.norm(np.asarray(o.center) - p)) - max(o.size[:2])
         if d < bd:
@@ -36,13 +35,16 @@ def _at(house: House, p: np.ndarray):
     return best
 
 
-def candidates(house: House, graph: VisGraph) -> list[tuple[np.ndarray, str, str | None]]:
-    """``[(plan point, room kind, furniture kind or None)]``: in front of each piece, 5 points per room."""
+def candidates(
+    house: House, graph: VisGraph, front_offset: float
+) -> list[tuple[np.ndarray, str, str | None]]:
+    """``[(plan point, room kind, furniture kind or None)]``: ``front_offset`` m in front of each piece (beyond its
+    depth), and the centre plus four quarter points of each room; only navigable points."""
     out = []
     for o in house.landmarks:
         f = np.array([math.cos(o.facing), math.sin(o.facing)])
         depth = o.size[1] if abs(f[1]) > 0.5 else o.size[0]
-        p = np.asarray(o.center) + f * (depth + 0.7)
+        p = np.asarray(o.center) + f * (depth + front_offset)
         if graph.navigable(p[None])[0]:
             out.append((p, house.room(o.room).kind, o.kind))
     for r in house.rooms:
@@ -57,14 +59,14 @@ def candidates(house: House, graph: VisGraph) -> list[tuple[np.ndarray, str, str
 class GoalPrior:
     """Goal statistics of a split: P(room kind), P(at furniture), P(furniture kind), p(distance), P(same room)."""
 
-    def __init__(self, episodes: list[VLNEpisode], houses: dict[str, House]):
+    def __init__(self, episodes: list[VLNEpisode], houses: dict[str, House], at_furniture: float):
         rooms, kinds, dist = Counter(), Counter(), Counter()
         at = same = 0
         for e in episodes:
             h = houses[e.scene_id]
             g, s = to_plan(e.goal_position), to_plan(e.start_position)
             rooms[h.room_at(*g).kind] += 1
-            o = _at(h, g)
+            o = _at(h, g, at_furniture)
             at += o is not None
             kinds[o.kind if o else None] += 1
             same += h.room_at(*g).name == h.room_at(*s).name
@@ -86,8 +88,19 @@ class BlindPriorAgent:
 
     name = "blind_prior"
 
-    def __init__(self, success_distance: float = 3.0, train_split: str = "train", radius: float = 0.1):
+    def __init__(
+        self,
+        success_distance: float = 3.0,
+        train_split: str = "train",
+        radius: float = 0.1,
+        at_furniture: float = 1.3,
+        front_offset: float = 0.7,
+        stop_radius: float = 0.5,
+        plan_margin: float = 0.1,
+    ):
         self.sd, self.train_split, self.radius = float(success_distance), str(train_split), float(radius)
+        self.at_furniture, self.front_offset = float(at_furniture), float(front_offset)
+        self.stop_radius, self.plan_margin = float(stop_radius), float(plan_margin)
         self.prior: GoalPrior | None = None
         self._houses: dict[str, tuple[House, VisGraph, VisGraph, list]] = {}
 
@@ -96,7 +109,7 @@ class BlindPriorAgent:
         self.scenes_dir = Path(scenes_dir)
         eps, _ = load_r2r(data_dir, self.train_split)
         houses = {sid: House.load(resolve_scene(scenes_dir, sid)[1]) for sid in {e.scene_id for e in eps}}
-        self.prior = GoalPrior(eps, houses)
+        self.prior = GoalPrior(eps, houses, self.at_furniture)
 
     def _house(self, scene_id: str):
         """(house, graph, planning graph, candidates, ``near[i, j]``: candidate j within reach of i), cached."""
@@ -105,12 +118,12 @@ class BlindPriorAgent:
                 self._houses.clear()
             h = House.load(resolve_scene(self.scenes_dir, scene_id)[1])
             g = VisGraph(h, self.radius)
-            cands = candidates(h, g)
+            cands = candidates(h, g, self.front_offset)
             pts = np.array([c[0] for c in cands])
             near = np.linalg.norm(pts[:, None] - pts[None], axis=-1) < self.sd  # geodesic >= euclidean
             for i, j in zip(*np.nonzero(near), strict=True):
                 near[i, j] = i == j or g.geodesic(pts[j], pts[i]) < self.sd
-            self._houses[scene_id] = (h, g, VisGraph(h, self.radius + 0.1), cands, near)
+            self._houses[scene_id] = (h, g, VisGraph(h, self.radius + self.plan_margin), cands, near)
         return self._houses[scene_id]
 
     def choose(self, episode: VLNEpisode) -> np.ndarray:
@@ -130,7 +143,7 @@ class BlindPriorAgent:
     def reset(self, episode: VLNEpisode) -> None:
         self.target = self.choose(episode)
         house, g, plan, _, _ = self._house(episode.scene_id)
-        self.follower = ShortestPathFollower(g, plan, stop_radius=0.5)
+        self.follower = ShortestPathFollower(g, plan, stop_radius=self.stop_radius)
         self.uv = to_plan(episode.start_position)
         self.heading = heading_of_yaw(quat_to_yaw(episode.start_rotation))
 

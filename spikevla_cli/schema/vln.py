@@ -126,6 +126,11 @@ class Agent(Section):
     spike_v: SpikeV = None  # Spike-V ConversionConfig overrides (unknown keys: vla/spiking.py names them)
     quant: Quant | None = None
     calibration: VlaCalibration = None
+    # agent=blind_prior (metres)
+    at_furniture: PosFloat = None
+    front_offset: PosFloat = None
+    stop_radius: PosFloat = None
+    plan_margin: NonNegFloat = None
 
     @model_validator(mode="after")
     def _spiking_rules(self) -> Agent:

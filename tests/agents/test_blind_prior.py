@@ -19,7 +19,7 @@ from spikevla_cli.vln.frames import to_plan
 def test_prior_counts_what_the_train_split_holds(tiny_bench: Path) -> None:
     eps, _ = load_r2r(tiny_bench, "train")
     houses = {e.scene_id: House.load(resolve_scene(tiny_bench / "scenes", e.scene_id)[1]) for e in eps}
-    p = GoalPrior(eps, houses)
+    p = GoalPrior(eps, houses, at_furniture=1.3)
     kinds = [houses[e.scene_id].room_at(*to_plan(e.goal_position)).kind for e in eps]
     assert sum(p.rooms.values()) == len(eps) and p.rooms[kinds[0]] == kinds.count(kinds[0])
     d = int(eps[0].info["geodesic_distance"])
