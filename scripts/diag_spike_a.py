@@ -26,9 +26,8 @@ REPO = Path(__file__).resolve().parents[1]
 os.environ.setdefault("MENAGERIE_ROOT", str(REPO.parent / "shared" / "menagerie"))
 
 from spikevla_cli.envs.go2_velocity import Go2VelocityEnv  # noqa: E402
-from spikevla_cli.models.policy_io import build_actor  # noqa: E402
+from spikevla_cli.models.policy_io import build_actor, load_checkpoint  # noqa: E402
 from spikevla_cli.models.spike_a import SpikingActor  # noqa: E402
-from spikevla_cli.stages.train_policy import load_checkpoint  # noqa: E402
 
 #: variant name -> (SpikingActor kwargs, Adam lr)
 VARIANTS: dict[str, tuple[dict, float]] = {

@@ -24,7 +24,7 @@ from spikevla_cli.envs.evaluation import EpisodeStats, SpikeCounter, run_episode
 from spikevla_cli.envs.go2_velocity import Go2VelocityEnv
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.models import policy_io
-from spikevla_cli.stages.train_policy import load_checkpoint
+from spikevla_cli.models.policy_io import load_checkpoint
 from spikevla_cli.tracking import TrackedRun
 
 log = logging.getLogger(__name__)

@@ -73,8 +73,7 @@ def legged_controller(legged: DictConfig):
     from tensordict import TensorDict
 
     from spikevla_cli.envs import go2_constants as C
-    from spikevla_cli.models.policy_io import build_actor
-    from spikevla_cli.stages.train_policy import load_checkpoint
+    from spikevla_cli.models.policy_io import build_actor, load_checkpoint
 
     state = load_checkpoint(str(path))
 

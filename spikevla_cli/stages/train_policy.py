@@ -1,8 +1,8 @@
 """``spikevla train-policy``: PPO (rsl-rl-lib 5.x) for the Spike-A or ANN actor on Go2 velocity tracking.
 
-Life cycle: build the MuJoCo VecEnv and rsl_rl's OnPolicyRunner from the config, optionally resume from
-``train.resume``, learn in chunks of ``train.save_interval`` iterations (a checkpoint after each chunk, the
-iteration counter continues across resumes), log through :class:`~spikevla_cli.tracking.rslrl.MlflowLogWriter`.
+Life cycle: build the MuJoCo VecEnv and the PPO runner (:mod:`spikevla_cli.envs.ppo_runner`) from the config,
+optionally resume from ``train.resume``, learn in chunks of ``train.save_interval`` iterations (a checkpoint after
+each chunk, the iteration counter continues across resumes), log through :class:`~spikevla_cli.tracking.rslrl.MlflowLogWriter`.
 Ctrl-C (or SIGTERM) writes ``interrupted.pt`` and re-raises, so the dispatcher ends the MLflow run KILLED;
 ``interrupted.pt`` holds the state after the last *finished* iteration and ``iter`` names that iteration,
 so a resume continues at ``iter + 1`` and no iteration is skipped or repeated.
@@ -15,10 +15,8 @@ the command in the observation is replaced by another random command, same state
 
 from __future__ import annotations
 
-import copy
 import logging
 import signal
-import subprocess
 import threading
 import time
 from collections.abc import Mapping
@@ -27,14 +25,14 @@ from typing import Any
 
 import torch
 from omegaconf import DictConfig, OmegaConf
-from rsl_rl.runners import OnPolicyRunner
-from tensordict import TensorDict
 
-from spikevla_cli.envs import go2_constants as C
 from spikevla_cli.envs.go2_velocity import Go2VelocityEnv
+from spikevla_cli.envs.ppo_runner import PolicyRunner, WallClockReached
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.models import policy_io
+from spikevla_cli.models.policy_io import load_checkpoint
 from spikevla_cli.tracking import TrackedRun
+from spikevla_cli.tracking.params import git_state
 
 log = logging.getLogger(__name__)
 CHECKPOINT_FORMAT = policy_io.CHECKPOINT_FORMAT
@@ -87,112 +85,9 @@ def train_cfg(cfg: DictConfig, run_id: str | None = None) -> dict:
 
 def git_commit() -> str:
     """The source tree's commit (``+dirty`` with uncommitted changes), or ``unknown`` outside a git checkout."""
-    here = Path(__file__).resolve().parent
-    try:
-        sha = subprocess.run(
-            ["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=10
-        )
-        if sha.returncode != 0:
-            return "unknown"
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=here,
-                               capture_output=True, text=True, timeout=10)  # fmt: skip
-        return sha.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "")
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-
-
-@torch.no_grad()
-def command_dependence(
-    policy: torch.nn.Module, obs: TensorDict, ranges: Mapping, gen: torch.Generator
-) -> float:
-    """RMS change of the deterministic action mean (N, 12) between two random commands at the same states.
-
-    ``obs`` is the current observation batch; the command slice of ``actor`` is overwritten with two draws from
-    the env's uniform command ranges. A policy that ignores its command scores 0.
-    """
-    sl = C.OBS_SLICES["command"]
-    x = obs["actor"]
-    lo = torch.tensor([float(ranges[k][0]) for k in ("lin_vel_x", "lin_vel_y", "ang_vel_z")])
-    hi = torch.tensor([float(ranges[k][1]) for k in ("lin_vel_x", "lin_vel_y", "ang_vel_z")])
-    acts = []
-    for _ in range(2):
-        xc = x.clone()
-        xc[:, sl] = lo + (hi - lo) * torch.rand(x.shape[0], 3, generator=gen)
-        acts.append(policy(TensorDict({**obs.to_dict(), "actor": xc}, batch_size=obs.batch_size)))
-    return float(torch.sqrt(torch.mean((acts[0] - acts[1]) ** 2)))
-
-
-class WallClockReached(Exception):  # noqa: N818 - a normal end, not an error
-    """Raised from the iteration hook when ``train.max_wall_s`` has passed (the run then ends normally)."""
-
-
-class PolicyRunner(OnPolicyRunner):
-    """OnPolicyRunner whose checkpoints carry the architecture (``infos["spikevla"]``) for ``eval go2``.
-
-    After every finished iteration (rsl_rl calls ``logger.log``) it keeps a copy of the training state, so an
-    interrupt can save exactly the last finished iteration, and logs ``train/command_dependence``.
-    A SIGTERM sets :attr:`stop_requested`; the run then stops at the next iteration boundary.
-    """
-
-    def __init__(self, env, cfg: dict, meta: dict, log_dir: str | None = None, device: str = "cpu",
-                 cd_every: int = 10):  # fmt: skip
-        super().__init__(env, cfg, log_dir, device)
-        self.meta = meta
-        self.finished: int = -1  # last finished iteration
-        self.snapshot: dict | None = None
-        self.stop_requested = False
-        self.cd_every = int(cd_every)
-        self.cd_gen = torch.Generator().manual_seed(0)
-        self.last_command_dependence = float("nan")
-        self.deadline = float("inf")  # time.time() after which the run stops at the next iteration boundary
-        self._log = self.logger.log
-        self.logger.log = self._after_iteration  # type: ignore[method-assign]
-
-    def _after_iteration(self, it: int, **kwargs) -> None:
-        self._log(it=it, **kwargs)
-        if self.cd_every > 0 and it % self.cd_every == 0:
-            policy = self.alg.get_policy()
-            was_training = policy.training
-            policy.eval()
-            cd = command_dependence(
-                policy, self.env.get_observations(), self.env.cfg["commands"], self.cd_gen
-            )
-            policy.train(was_training)
-            self.last_command_dependence = cd
-            rew = self.logger.rewbuffer
-            log.info("iteration %d: train/command_dependence %.3f, mean reward %.2f", it, cd,
-                     sum(rew) / len(rew) if rew else float("nan"))  # fmt: skip
-            if self.logger.writer is not None:
-                self.logger.writer.add_scalar("Train/command_dependence", cd, it)
-        self.finished = it
-        self.snapshot = copy.deepcopy(self.alg.save())
-        if self.stop_requested:
-            raise KeyboardInterrupt(f"signal {int(signal.SIGTERM)}")  # exit 143 (signals.exit_code)
-        if time.time() > self.deadline:
-            if self.logger.writer is not None:  # rsl_rl would save model_<it> only after this hook
-                self.save(str(Path(self.logger.log_dir) / f"model_{it}.pt"))
-            raise WallClockReached(it)
-
-    def save(self, path: str, infos: dict | None = None) -> None:
-        self.meta["train"]["iterations"] = int(self.current_learning_iteration) + 1
-        self.meta["train"]["wall_s"] = float(self.meta["train"]["wall_s_before"] + time.time() - self.t_start)
-        super().save(path, infos={"spikevla": self.meta, **(infos or {})})
-
-    def save_finished(self, path: str) -> None:
-        """Save the state after the last finished iteration (``iter`` = that iteration)."""
-        self.current_learning_iteration = self.finished
-        if self.snapshot is None:  # nothing finished in this process: the loaded / initial state is unchanged
-            self.save(path)
-            return
-        live = self.alg.save()
-        self.alg.load(self.snapshot, None, strict=True)
-        self.save(path)
-        self.alg.load(live, None, strict=True)
-
-
-def load_checkpoint(path: str | Path, key: str = "checkpoint") -> dict:
-    """Load and check a policy checkpoint (:func:`spikevla_cli.models.policy_io.load_checkpoint`); errors name ``key``."""
-    return policy_io.load_checkpoint(path, key)
+    state = git_state(Path(__file__).resolve().parent)
+    commit = state["git.commit"]
+    return commit + ("+dirty" if state["git.dirty"] == "true" else "")
 
 
 def make_runner(
