@@ -229,15 +229,30 @@ class NavilaVLA(nn.Module):
     gradient_checkpointing_enable = activation_checkpointing_enable
 
     # ---- persistence --------------------------------------------------------------------------------------
-    def save_pretrained(self, out_dir: str | Path) -> Path:
-        """Write the checkpoint directory (LoRA adapters merged into the LLM first)."""
+    def save_pretrained(self, out_dir: str | Path, llm_dtype: torch.dtype | None = None) -> Path:
+        """Write the checkpoint directory (LoRA adapters merged into the LLM first).
+
+        ``llm_dtype`` (e.g. ``torch.float16``) stores the LLM's floating-point weights in that dtype, halving the
+        largest file; the live model is not changed, and :meth:`from_pretrained` casts to its ``dtype`` on load.
+        """
         from safetensors.torch import save_file
 
         out = Path(out_dir)
         out.mkdir(parents=True, exist_ok=True)
         llm = self.llm.merge_and_unload() if hasattr(self.llm, "merge_and_unload") else self.llm
         self.vision.save_pretrained(out / "vision")
-        llm.save_pretrained(out / "llm")
+        if llm_dtype is None:
+            llm.save_pretrained(out / "llm")
+        else:  # a cast state dict, one cast per storage so tied weights stay tied; config.json gets the dtype
+            cast: dict[int, torch.Tensor] = {}
+            sd = {
+                k: cast.setdefault(v.data_ptr(), v.to(llm_dtype)) if v.is_floating_point() else v
+                for k, v in llm.state_dict().items()
+            }
+            llm.save_pretrained(out / "llm", state_dict=sd)
+            conf = out / "llm" / "config.json"  # HF writes the live model's dtype
+            conf.write_text(json.dumps({**json.loads(conf.read_text()), "dtype": str(llm_dtype).split(".")[-1]},
+                                       indent=2) + "\n")  # fmt: skip
         self.tokenizer.save_pretrained(out / "tokenizer")
         save_file(
             {k: v.contiguous() for k, v in self.projector.state_dict().items()}, out / "projector.safetensors"

@@ -47,6 +47,30 @@ def test_save_load_round_trip_is_exact(tiny_vla, tiny_ckpt) -> None:
     assert loaded.tokens_per_frame == 4 and loaded.meta.frames == 4
 
 
+@pytest.mark.parametrize("tied", [False, True])
+def test_llm_stored_in_fp16_loads_as_the_rounded_fp32_weights(tokenizer, tmp_path, tied) -> None:
+    """``llm_dtype=float16`` halves the LLM file; loading casts back, the live model and a tie are kept."""
+    from safetensors import safe_open
+
+    spec = json.loads(json.dumps(TINY))
+    spec["llm"]["config"]["tie_word_embeddings"] = tied
+    vla = build_vla(spec, tokenizer, seed=0).eval()
+    before = {k: v.clone() for k, v in vla.llm.state_dict().items()}
+    full, half = vla.save_pretrained(tmp_path / "fp32"), vla.save_pretrained(tmp_path / "fp16", torch.float16)
+    f32, f16 = (d / "llm" / "model.safetensors" for d in (full, half))
+    assert f16.stat().st_size < 0.55 * f32.stat().st_size
+    with safe_open(str(f16), "pt") as f:
+        assert {f.get_tensor(k).dtype for k in f.keys()} == {torch.float16}  # noqa: SIM118
+    assert json.loads((half / "llm" / "config.json").read_text())["dtype"] == "float16"
+    assert all(torch.equal(v, before[k]) for k, v in vla.llm.state_dict().items())  # live model untouched
+    assert next(vla.llm.parameters()).dtype == torch.float32
+    loaded = NavilaVLA.from_pretrained(half)
+    for k, v in loaded.llm.state_dict().items():
+        assert v.dtype == torch.float32 and torch.equal(v, before[k].half().float()), k
+    emb, head = loaded.llm.get_input_embeddings().weight, loaded.llm.get_output_embeddings().weight
+    assert (emb.data_ptr() == head.data_ptr()) == tied
+
+
 def test_bad_checkpoints_are_one_line_errors(tiny_ckpt, tokenizer) -> None:
     (tiny_ckpt / "projector.safetensors").unlink()
     with pytest.raises(SpikevlaError, match="missing projector.safetensors"):
