@@ -17,6 +17,7 @@ import contextlib
 import os
 import signal
 import threading
+import types
 from collections.abc import Callable, Iterator
 
 SIGNALS = (signal.SIGINT, signal.SIGTERM)
@@ -42,7 +43,7 @@ def exit_code(exc: BaseException) -> int:
     return 128 + int(signum)
 
 
-def _handler(signum: int, _frame) -> None:
+def _handler(signum: int, _frame: types.FrameType | None) -> None:
     phase = _state["phase"]
     if phase == "deferred":
         _state["pending"] = signum

@@ -56,7 +56,14 @@ def ann_energy(macs: float, preset: str | CostPreset = "paper") -> Estimate:
     return estimate(macs, 0, preset)
 
 
-def _cpu_flash_sdpa_flops(q_shape, k_shape, v_shape, *args, out_shape=None, **kwargs) -> int:
+def _cpu_flash_sdpa_flops(
+    q_shape: torch.Size,
+    k_shape: torch.Size,
+    v_shape: torch.Size,
+    *args,
+    out_shape: tuple[torch.Size, ...] | None = None,
+    **kwargs,
+) -> int:
     # torch's table covers the CUDA SDPA kernels but not the CPU flash kernel; same count (QK^T + attn@V).
     return sdpa_flop_count(q_shape, k_shape, v_shape)
 

@@ -54,7 +54,13 @@ class CommandSchedule:
     """``uniform``: the env's own resampling (standing commands off); ``navila``: random NaVILA commands held
     for U(hold_s) seconds each."""
 
-    def __init__(self, kind: str, env: Go2VelocityEnv, rng: np.random.Generator, hold_s=(1.0, 3.0)):
+    def __init__(
+        self,
+        kind: str,
+        env: Go2VelocityEnv,
+        rng: np.random.Generator,
+        hold_s: tuple[float, float] = (1.0, 3.0),
+    ):
         if kind not in ("uniform", "navila"):
             raise SpikevlaError(f"eval.commands={kind}: expected uniform or navila")
         self.kind, self.env, self.rng, self.hold_s = kind, env, rng, hold_s
@@ -151,7 +157,7 @@ class SpikeCounter:
         self._handles.append(actor.neurons[-1].register_forward_hook(self._out_hook))
 
     def _hook(self, i: int):
-        def fn(_m, inputs, _out):
+        def fn(_m: nn.Module, inputs: tuple[torch.Tensor, ...], _out: torch.Tensor) -> None:
             x = inputs[0]
             self.nnz[i] += float((x != 0).sum())
             if i == 0:
@@ -159,7 +165,9 @@ class SpikeCounter:
 
         return fn
 
-    def _out_hook(self, _m, _inputs, out):  # only runs for the spiking (rate) readout
+    def _out_hook(
+        self, _m: nn.Module, _inputs: tuple[torch.Tensor, ...], out: torch.Tensor
+    ) -> None:  # only runs for the spiking (rate) readout
         self.nnz[-1] += float((out != 0).sum())
 
     def stats(self) -> list[LayerStat]:

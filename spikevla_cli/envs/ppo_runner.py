@@ -14,12 +14,16 @@ import signal
 import time
 from collections.abc import Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import torch
 from rsl_rl.runners import OnPolicyRunner
 from tensordict import TensorDict
 
 from spikevla_cli.envs import go2_constants as C
+
+if TYPE_CHECKING:
+    from spikevla_cli.envs.go2_velocity import Go2VelocityEnv
 
 log = logging.getLogger(__name__)
 
@@ -57,7 +61,7 @@ class PolicyRunner(OnPolicyRunner):
     A SIGTERM sets :attr:`stop_requested`; the run then stops at the next iteration boundary.
     """
 
-    def __init__(self, env, cfg: dict, meta: dict, log_dir: str | None = None, device: str = "cpu",
+    def __init__(self, env: Go2VelocityEnv, cfg: dict, meta: dict, log_dir: str | None = None, device: str = "cpu",
                  cd_every: int = 10):  # fmt: skip
         super().__init__(env, cfg, log_dir, device)
         self.meta = meta

@@ -44,7 +44,13 @@ class SpikingNeuron(nn.Module):
     """
 
     def __init__(
-        self, kind: str = "clif", threshold=0.5, c_decay=0.5, v_decay=0.75, surrogate="rect", width=0.5
+        self,
+        kind: str = "clif",
+        threshold: float = 0.5,
+        c_decay: float = 0.5,
+        v_decay: float = 0.75,
+        surrogate: str = "rect",
+        width: float = 0.5,
     ):
         super().__init__()
         if kind not in NEURONS:

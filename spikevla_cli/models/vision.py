@@ -13,12 +13,16 @@ from __future__ import annotations
 import os
 from collections.abc import Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import torch
 from torch import nn
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.runtime import dtype_of
+
+if TYPE_CHECKING:
+    from transformers.utils import ModelOutput
 
 _FAMILIES = ("siglip", "siglip2", "vit")
 
@@ -141,6 +145,6 @@ def model_inputs(model: nn.Module, pixel_values: torch.Tensor) -> dict[str, torc
     return {"pixel_values": patches, "pixel_attention_mask": mask, "spatial_shapes": shapes}
 
 
-def final_features(output) -> torch.Tensor:
+def final_features(output: ModelOutput | tuple[torch.Tensor, ...]) -> torch.Tensor:
     """The final-layer token features an SNN is compared on (tab:ann2sn): ``last_hidden_state``."""
     return output.last_hidden_state if hasattr(output, "last_hidden_state") else output[0]

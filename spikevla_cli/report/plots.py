@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import shutil
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import matplotlib
 
@@ -16,12 +17,15 @@ from spikevla_cli.report import tables_policy, vla_runs  # noqa: E402
 from spikevla_cli.report.model import Table, paper_values  # noqa: E402
 from spikevla_cli.report.runs import Run, RunStore  # noqa: E402
 
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure as MplFigure
+
 Figure = tuple[str, str]  # (file name inside the report dir, caption)
 CURVES = {"train/mean_reward": "reward", "train/metrics/lin_vel_error": "lin. vel. error (m/s)",
           "train/metrics/ang_vel_error": "ang. vel. error (rad/s)"}  # fmt: skip
 
 
-def _save(fig, out: Path, name: str) -> str:
+def _save(fig: MplFigure, out: Path, name: str) -> str:
     fig.tight_layout()
     fig.savefig(out / name, dpi=110)
     plt.close(fig)

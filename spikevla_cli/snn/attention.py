@@ -60,7 +60,14 @@ class AttentionOps(nn.Module):
 
 
 def _modular_attention_forward(
-    module, query, key, value, attention_mask, scaling=None, dropout=0.0, **kwargs
+    module: nn.Module,
+    query: torch.Tensor,
+    key: torch.Tensor,
+    value: torch.Tensor,
+    attention_mask: torch.Tensor | None,
+    scaling: float | None = None,
+    dropout: float = 0.0,
+    **kwargs,
 ):
     """Drop-in for HF's eager_attention_forward (inference: dropout ignored); returns (B, N, H, d), weights."""
     ops = getattr(module, "spikevla_ops", None)

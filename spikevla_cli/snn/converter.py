@@ -15,8 +15,9 @@ from __future__ import annotations
 
 import copy
 import importlib
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import asdict, dataclass, field
+from typing import Any
 
 import torch
 from torch import nn
@@ -80,7 +81,7 @@ def _mark_constant_branches(net: nn.Module) -> None:
             if isinstance(module, cls) and hasattr(module, method):
                 original = getattr(module, method)
 
-                def constant(*args, _fn=original, **kwargs):
+                def constant(*args, _fn: Callable[..., Any] = original, **kwargs):
                     with inside_unit():
                         return _fn(*args, **kwargs)
 

@@ -11,8 +11,9 @@ from __future__ import annotations
 
 import threading
 from collections import Counter
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from contextlib import contextmanager
+from typing import Any
 
 import torch
 from torch.utils._python_dispatch import TorchDispatchMode
@@ -69,14 +70,20 @@ class UnconvertedOpGuard(TorchDispatchMode):
         self.allowed = {a.removeprefix("aten.").split(".")[0] for a in allowed}
         self.found: Counter[str] = Counter()
 
-    def __torch_dispatch__(self, func, types, args=(), kwargs=None):
+    def __torch_dispatch__(
+        self,
+        func: torch._ops.OpOverload,
+        types: tuple[type, ...],
+        args: tuple[Any, ...] = (),
+        kwargs: dict[str, Any] | None = None,
+    ):
         name = func.overloadpacket.__name__
         if getattr(_local, "depth", 0) == 0 and name in GUARDED_OPS and name not in self.allowed:
             self.found[f"aten.{name}"] += 1
         return func(*args, **(kwargs or {}))
 
 
-def find_unconverted(fn, *args, allowed: Iterable[str] = (), **kwargs) -> Counter[str]:
+def find_unconverted(fn: Callable[..., Any], *args, allowed: Iterable[str] = (), **kwargs) -> Counter[str]:
     """Run ``fn(*args, **kwargs)`` under the guard (no grad) and return the unconverted ops it executed."""
     guard = UnconvertedOpGuard(allowed)
     with torch.no_grad(), guard:

@@ -9,8 +9,9 @@ outputs and the per-step spike counts for every T <= T_max.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, is_dataclass
+from typing import Any
 
 import torch
 from torch import nn
@@ -57,7 +58,7 @@ class Simulation:
     raw: object
     ctx: tc.TimeContext
 
-    def decoded(self, t: int | None = None):
+    def decoded(self, t: int | None = None) -> Any:
         t = self.ctx.steps if t is None else int(t)
         if not 1 <= t <= self.ctx.steps:
             raise ValueError(f"t={t}: must lie in 1..{self.ctx.steps}")
@@ -71,12 +72,12 @@ def _decode(x: torch.Tensor, ctx: tc.TimeContext, t: int) -> torch.Tensor:
     return tc.running_means(s)[t].to(x.dtype)
 
 
-def first_sample(x):
+def first_sample(x: Any) -> Any:
     """The first batch element of a tensor input (kept batched); other values unchanged."""
     return x[:1] if isinstance(x, torch.Tensor) and x.dim() > 0 else x
 
 
-def _map_tensors(obj, fn):
+def _map_tensors(obj: Any, fn: Callable[[torch.Tensor], torch.Tensor]) -> Any:
     """Apply ``fn`` to every tensor of a nested output (ModelOutput, dataclass, dict, tuple, list)."""
     if isinstance(obj, torch.Tensor):
         return fn(obj)
@@ -98,7 +99,9 @@ class SpikingModel(nn.Module):
         main_input_name: name of the signal input (HF ``main_input_name``; first positional otherwise).
     """
 
-    def __init__(self, model: nn.Module, config) -> None:
+    # config: a snn.converter.ConversionConfig (not imported: converter imports this module, and
+    # import-linter counts TYPE_CHECKING imports, so even a typing-only import would be a cycle).
+    def __init__(self, model: nn.Module, config: Any) -> None:
         super().__init__()
         self.model = model
         self.config = config
@@ -113,7 +116,7 @@ class SpikingModel(nn.Module):
             self.model.set_input_embeddings(PulseEmbedding(emb))
 
     @staticmethod
-    def as_call(batch) -> tuple[list, dict]:
+    def as_call(batch: torch.Tensor | Mapping[str, Any] | tuple[Any, Mapping[str, Any]]) -> tuple[list, dict]:
         """A calibration/eval batch (tensor, dict of kwargs, or (args, kwargs)) as call arguments."""
         if isinstance(batch, torch.Tensor):
             return [batch], {}
@@ -123,7 +126,7 @@ class SpikingModel(nn.Module):
             return list(batch[0]), dict(batch[1])
         raise TypeError(f"unsupported batch type {type(batch).__name__}")
 
-    def run_ann(self, batch):
+    def run_ann(self, batch: torch.Tensor | Mapping[str, Any] | tuple[Any, Mapping[str, Any]]) -> Any:
         """Run the converted tree as the ANN (neurons are the identity outside a time context)."""
         args, kwargs = self.as_call(batch)
         with torch.no_grad():
@@ -138,7 +141,7 @@ class SpikingModel(nn.Module):
             raise TypeError(f"missing the main input {self.main_input_name!r}")
         batch = main.shape[0]
 
-        def repeat(x):
+        def repeat(x: Any) -> Any:
             if isinstance(x, torch.Tensor) and x.dim() > 0 and x.shape[0] == batch:
                 return x.repeat(steps + 1, *([1] * (x.dim() - 1)))
             return x
@@ -167,7 +170,7 @@ class SpikingModel(nn.Module):
                 n.clear()
         return Simulation(raw, ctx)
 
-    def forward(self, *args, **kwargs):
+    def forward(self, *args, **kwargs) -> Any:
         """Called like the ANN; returns the ANN's output structure decoded after ``config.timesteps`` steps."""
         return self.simulate(*args, **kwargs).decoded()
 
@@ -198,7 +201,7 @@ class SpikingModel(nn.Module):
             stats.append(LayerStat(name, r.kind, r.dense_macs, sops, steps))
         return stats
 
-    def state_numel(self, example) -> int:
+    def state_numel(self, example: torch.Tensor | Mapping[str, Any] | tuple[Any, Mapping[str, Any]]) -> int:
         """Neuron/unit state elements per image of a step-serial implementation (for mem_mb).
 
         Each neuron keeps v and c_r; a graded unit c[t-1] and F(c[t-1]); a product unit c_a and c_b.
@@ -206,7 +209,7 @@ class SpikingModel(nn.Module):
         sizes: dict[int, int] = {}
         hooks = []
 
-        def hook(mod, inp, out):
+        def hook(mod: nn.Module, inp: tuple[Any, ...], out: Any) -> None:
             n = sum(x[0].numel() for x in inp if isinstance(x, torch.Tensor))
             m = out[0].numel() if isinstance(mod, GradedUnit) else 0
             sizes[id(mod)] = 2 * n if isinstance(mod, (DiffNeuron, SpikingMatMul)) else n + m

@@ -58,7 +58,12 @@ class PopulationEncoder(nn.Module):
     """
 
     def __init__(
-        self, in_dim: int, pop_dim: int, kernel: str, mean_range=(-3.0, 3.0), sigma_init: float = 1.0
+        self,
+        in_dim: int,
+        pop_dim: int,
+        kernel: str,
+        mean_range: tuple[float, float] = (-3.0, 3.0),
+        sigma_init: float = 1.0,
     ):
         super().__init__()
         if kernel not in KERNELS:

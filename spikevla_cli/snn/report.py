@@ -13,13 +13,17 @@ Definitions (docs/convert.md):
 from __future__ import annotations
 
 import csv
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import torch
 
-from spikevla_cli.energy import LayerStat, load_preset, snn_energy
+from spikevla_cli.energy import CostPreset, LayerStat, load_preset, snn_energy
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 
 @dataclass
@@ -58,7 +62,7 @@ def firing_rates(stats_by_t: dict[int, list[LayerStat]], t: int) -> tuple[float,
 
 
 def rows_by_t(
-    steps: Sequence[int], stats_by_t: dict[int, list[LayerStat]], err: FeatureError, preset
+    steps: Sequence[int], stats_by_t: dict[int, list[LayerStat]], err: FeatureError, preset: str | CostPreset
 ) -> list[dict[str, float]]:
     """One metrics row per T in ``steps``."""
     rows = []
@@ -79,7 +83,12 @@ def rows_by_t(
     return rows
 
 
-def write_layer_csv(path: Path, steps: Sequence[int], stats_by_t: dict[int, list[LayerStat]], preset) -> None:
+def write_layer_csv(
+    path: Path,
+    steps: Sequence[int],
+    stats_by_t: dict[int, list[LayerStat]],
+    preset: str | Mapping[str, Any] | CostPreset,
+) -> None:
     """layer_stats.csv: one row per (T, layer): op kind, dense MACs, input firing rate, SOPs, energy (J)."""
     p = load_preset(preset)
     with open(path, "w", newline="") as fh:
@@ -100,7 +109,7 @@ def ann2snn_table(rows: Sequence[dict[str, float]]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def plot_mse_energy(rows: Sequence[dict[str, float]], ann_energy_j: float):
+def plot_mse_energy(rows: Sequence[dict[str, float]], ann_energy_j: float) -> Figure:
     """Figure: MSE (log) and energy versus T, the ANN's energy as a reference line."""
     import matplotlib
 

@@ -14,13 +14,13 @@ class _RectSpike(torch.autograd.Function):
     """Heaviside(x) forward; backward 1{|x| < width}. ``x`` is the membrane minus threshold."""
 
     @staticmethod
-    def forward(ctx, x: torch.Tensor, width: float) -> torch.Tensor:  # type: ignore[override]
+    def forward(ctx: torch.autograd.function.FunctionCtx, x: torch.Tensor, width: float) -> torch.Tensor:  # type: ignore[override]
         ctx.save_for_backward(x)
         ctx.width = width
         return (x >= 0).to(x.dtype)
 
     @staticmethod
-    def backward(ctx, grad: torch.Tensor):  # type: ignore[override]
+    def backward(ctx: torch.autograd.function.FunctionCtx, grad: torch.Tensor) -> tuple[torch.Tensor, None]:  # type: ignore[override]
         (x,) = ctx.saved_tensors
         return grad * (x.abs() < ctx.width).to(grad.dtype), None
 

@@ -19,9 +19,10 @@ from pathlib import Path
 
 import torch
 from omegaconf import DictConfig, OmegaConf
+from torch import nn
 from tqdm.auto import tqdm
 
-from spikevla_cli.energy import ann_energy, dense_macs, load_preset, memory_mb
+from spikevla_cli.energy import CostPreset, LayerStat, ann_energy, dense_macs, load_preset, memory_mb
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.models import images
 from spikevla_cli.models.vision import build_vision_model, final_features, image_size_of, model_inputs
@@ -30,6 +31,7 @@ from spikevla_cli.snn import io as snn_io
 from spikevla_cli.snn import report
 from spikevla_cli.snn.alloc import keep_freed_memory
 from spikevla_cli.snn.converter import ConversionConfig, convert
+from spikevla_cli.snn.model import SpikingModel
 from spikevla_cli.tracking import TrackedRun
 
 
@@ -88,7 +90,7 @@ class _DeviceBatches(Sequence):
     def __len__(self) -> int:
         return len(self.batches)
 
-    def __getitem__(self, i):
+    def __getitem__(self, i: int | slice) -> _DeviceBatches | dict[str, torch.Tensor]:
         if isinstance(i, slice):
             return _DeviceBatches(self.batches[i], self.device)
         return {k: v.to(self.device) for k, v in self.batches[i].items()}
@@ -219,7 +221,17 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     }
 
 
-def _write_artifacts(cfg, tracker, snn, ann, rows, steps, stats_by_t, preset, once) -> None:
+def _write_artifacts(
+    cfg: DictConfig,
+    tracker: TrackedRun,
+    snn: SpikingModel,
+    ann: nn.Module,
+    rows: list[dict[str, float]],
+    steps: Sequence[int],
+    stats_by_t: dict[int, list[LayerStat]],
+    preset: CostPreset,
+    once: dict[str, float],
+) -> None:
     out = Path(tracker.output_dir)
     out.mkdir(parents=True, exist_ok=True)
     report.write_layer_csv(out / "layer_stats.csv", steps, stats_by_t, preset)

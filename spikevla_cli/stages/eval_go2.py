@@ -14,6 +14,7 @@ import logging
 import os
 from collections.abc import Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
@@ -26,6 +27,9 @@ from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.models import policy_io
 from spikevla_cli.models.policy_io import load_checkpoint
 from spikevla_cli.tracking import TrackedRun
+
+if TYPE_CHECKING:
+    from tensordict import TensorDict
 
 log = logging.getLogger(__name__)
 
@@ -176,7 +180,7 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
             env, int(cfg.eval.video_steps), tuple(cfg.eval.video_size), int(cfg.eval.video_every)
         )
 
-    def policy(obs):
+    def policy(obs: TensorDict) -> torch.Tensor:
         return actor(obs)
 
     env.rng = np.random.default_rng(
@@ -188,7 +192,7 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     if counter is not None:
         counter.close()
 
-    def still(obs):
+    def still(obs: TensorDict) -> torch.Tensor:
         return torch.zeros(obs.batch_size[0], env.num_actions)
 
     env.rng = np.random.default_rng(int(cfg.seed))  # same resets and first commands as the trained episodes

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import logging
+from typing import TYPE_CHECKING
 
 from omegaconf import DictConfig
 
@@ -19,11 +20,17 @@ from spikevla_cli.vln.benchmark import load_benchmark, make_env, metrics_kwargs,
 from spikevla_cli.vln.evaluator import evaluate
 from spikevla_cli.vln.metrics import aggregate
 
+if TYPE_CHECKING:
+    from pathlib import Path
+
+    from spikevla_cli.vln.embedded.house import House
+    from spikevla_cli.vln.embedded.locomotion import Controller
+
 log = logging.getLogger(__name__)
 PER_EPISODE = ("ne", "success", "spl", "ndtw", "path_length", "steps")
 
 
-def _houses(records: list[dict], scenes_dir) -> dict:
+def _houses(records: list[dict], scenes_dir: Path) -> dict[str, House | None]:
     from spikevla_cli.vln.embedded.house import House
 
     out = {}
@@ -43,7 +50,7 @@ def _signature(cfg: DictConfig) -> dict:
     return {"agent": c["agent"], "benchmark": bench, "backend": backend, "metrics": c["metrics"]}
 
 
-def legged_controller(legged: DictConfig):
+def legged_controller(legged: DictConfig) -> Controller:
     """The legged backend's locomotion controller from ``backend.legged``: a trained policy checkpoint
     (Spike-A or ANN actor, rebuilt by models.policy_io) or the scripted trot.
 

@@ -21,7 +21,7 @@ log = logging.getLogger(__name__)
 ON, OFF = (True, "on", "true", "True"), (False, None, "off", "false", "False")
 
 
-def _switch(value, key: str) -> bool:
+def _switch(value: object, key: str) -> bool:
     if value in ON:
         return True
     if value in OFF:

@@ -12,19 +12,21 @@ import logging
 import os
 import time
 from pathlib import Path
+from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.report import build_tables, plots, render
-from spikevla_cli.report.runs import collect
+from spikevla_cli.report.model import Table
+from spikevla_cli.report.runs import RunStore, collect
 from spikevla_cli.tracking import TrackedRun
 
 log = logging.getLogger(__name__)
 FORMATS = ("md", "tex")
 
 
-def _paper_on(value) -> bool:
+def _paper_on(value: object) -> bool:
     if isinstance(value, bool):
         return value
     if str(value).lower() in ("on", "true", "1", "yes"):
@@ -34,7 +36,7 @@ def _paper_on(value) -> bool:
     raise SpikevlaError(f"report.paper_values={value}: expected on or off")
 
 
-def _list(value, key: str) -> list[str]:
+def _list(value: Any, key: str) -> list[str]:
     if value is None:
         return []
     if OmegaConf.is_list(value) or isinstance(value, (list, tuple)):
@@ -101,7 +103,7 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     return metrics
 
 
-def _header(cfg: DictConfig, store, tables, paper: bool) -> list[str]:
+def _header(cfg: DictConfig, store: RunStore, tables: list[Table], paper: bool) -> list[str]:
     missing: list[str] = []
     for t in tables:
         for reason in t.reasons:

@@ -19,6 +19,7 @@ import logging
 import signal
 import threading
 import time
+import types
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -181,7 +182,9 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     runner.deadline = t_begin + max_wall  # counted from the stage start: env build + distillation + PPO
     first = True
 
-    def _stop(signum, _frame):  # SIGTERM (pre-emption, `kill`): finish the iteration, then the Ctrl-C path
+    def _stop(
+        signum: int, _frame: types.FrameType | None
+    ) -> None:  # SIGTERM (pre-emption, `kill`): finish the iteration, then the Ctrl-C path
         if runner.stop_requested:  # a second SIGTERM does not wait
             raise KeyboardInterrupt(f"signal {signum}")
         runner.stop_requested = True

@@ -10,7 +10,7 @@ tower from ``model.vision.name_or_path`` (NaVILA: ``google/siglip-so400m-patch14
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import torch
 from omegaconf import DictConfig, OmegaConf
@@ -24,7 +24,7 @@ if TYPE_CHECKING:
     from transformers import PreTrainedTokenizerBase
 
 
-def _plain(c) -> dict:
+def _plain(c: DictConfig | Mapping[str, Any] | None) -> dict:
     return OmegaConf.to_container(c, resolve=True) if isinstance(c, DictConfig) else dict(c or {})
 
 
@@ -48,7 +48,7 @@ def _vision(m: Mapping, seed: int, dtype: torch.dtype):
         return SiglipVisionModel(conf).to(dtype)
 
 
-def _llm(m: Mapping, tokenizer, seed: int, dtype: torch.dtype):
+def _llm(m: Mapping, tokenizer: PreTrainedTokenizerBase, seed: int, dtype: torch.dtype):
     from transformers import LlamaConfig, LlamaForCausalLM
 
     lm = m["llm"]

@@ -46,7 +46,10 @@ class EpisodeSet:
 
 
 def _embedded(
-    dirs: list, split: str, limit, keys=("data.train_dirs", "data.split", "data.episodes")
+    dirs: list,
+    split: str,
+    limit: int | None,
+    keys: tuple[str, str, str] = ("data.train_dirs", "data.split", "data.episodes"),
 ) -> EpisodeSet:
     """Episodes with ground-truth actions of ``split`` in ``dirs``; ``keys`` name (dirs, split, limit) in errors."""
     from spikevla_cli.vln.benchmark import resolve_path

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import hashlib
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import torch
 
@@ -23,6 +24,9 @@ from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vla.actions import NavAction, parse_action
 from spikevla_cli.vla.agent import visual_tokens
 from spikevla_cli.vla.prompt import build_ids, history_indices
+
+if TYPE_CHECKING:
+    from spikevla_cli.vln.dataset import VLNEpisode
 
 _PEEK = 1 << 22  # bytes hashed per weights file: enough to tell checkpoints apart, cheap at full scale
 
@@ -77,7 +81,7 @@ class DaggerPolicy:
         self._black = lambda: black
 
     @torch.no_grad()
-    def __call__(self, seen: list, episode) -> NavAction:
+    def __call__(self, seen: list, episode: VLNEpisode) -> NavAction:
         if self._vla is None:
             self._load()
         vla = self._vla

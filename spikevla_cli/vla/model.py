@@ -21,6 +21,7 @@ import math
 from collections.abc import Iterator
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import torch
 import torch.nn.functional as F
@@ -29,6 +30,9 @@ from torch import nn
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vla.frames import preprocess
 from spikevla_cli.vla.prompt import IGNORE, IMAGE_ID, NAVILA_PROMPT
+
+if TYPE_CHECKING:
+    from transformers import PreTrainedTokenizerBase
 
 
 @dataclass
@@ -113,7 +117,14 @@ class NavilaVLA(nn.Module):
 
     main_input_name = "input_ids"
 
-    def __init__(self, vision: nn.Module, projector: nn.Module, llm: nn.Module, tokenizer, meta: VLAMeta):
+    def __init__(
+        self,
+        vision: nn.Module,
+        projector: nn.Module,
+        llm: nn.Module,
+        tokenizer: PreTrainedTokenizerBase,
+        meta: VLAMeta,
+    ):
         super().__init__()
         self.vision, self.projector, self.llm = vision, projector, llm
         self.tokenizer, self.meta = tokenizer, meta
@@ -163,7 +174,15 @@ class NavilaVLA(nn.Module):
     def _base_llm(self):
         return self.llm.get_base_model() if hasattr(self.llm, "get_base_model") else self.llm
 
-    def forward(self, input_ids, attention_mask, pixel_values, labels=None, kind=None, **_) -> dict:
+    def forward(
+        self,
+        input_ids: torch.Tensor,
+        attention_mask: torch.Tensor,
+        pixel_values: torch.Tensor,
+        labels: torch.Tensor | None = None,
+        kind: torch.Tensor | None = None,
+        **_,
+    ) -> dict:
         """SFT step: the cross-entropy of the answer tokens only (the LM head runs only where labels are set).
 
         ``pixel_values (B, F, S, S, 3)`` uint8, ``input_ids/labels (B, L)`` with expanded sentinels, ``kind (B,)``.
@@ -218,7 +237,9 @@ class NavilaVLA(nn.Module):
         return self.tokenizer.decode(new, skip_special_tokens=True)
 
     # ---- gradient checkpointing (called by HF Trainer) -----------------------------------------------------
-    def activation_checkpointing_enable(self, activation_checkpointing_kwargs=None, **kw) -> None:
+    def activation_checkpointing_enable(
+        self, activation_checkpointing_kwargs: dict[str, Any] | None = None, **kw
+    ) -> None:
         kwargs = activation_checkpointing_kwargs or {"use_reentrant": False}
         for m in (self.vision, self.llm):
             if hasattr(m, "activation_checkpointing_enable"):

@@ -108,7 +108,15 @@ def cache_key(spec: dict) -> str:
     return hashlib.sha256(json.dumps({"v": CACHE_VERSION, **spec}, sort_keys=True).encode()).hexdigest()[:16]
 
 
-def _render_shard(sim, episodes: Sequence, shard: list, d: Path, spec: dict, s: int, policy) -> int:
+def _render_shard(
+    sim: DiscreteSim,
+    episodes: Sequence,
+    shard: list,
+    d: Path,
+    spec: dict,
+    s: int,
+    policy: Callable[[list, VLNEpisode], NavAction] | None,
+) -> int:
     """Render one shard's rollouts into ``d`` (``frames.u8``, ``samples.npz``, then ``done``)."""
     d.mkdir(exist_ok=True)
     rng = np.random.default_rng([int(spec["seed"]), s])  # per shard: the same data for any number of workers

@@ -13,6 +13,7 @@ forces the two turn directions to be learnt from the same evidence.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
@@ -20,13 +21,16 @@ import torch
 from spikevla_cli.vla.actions import KINDS, MIRRORED, NavAction
 from spikevla_cli.vla.prompt import IGNORE, answer_ids, build_ids, mirror_text
 
+if TYPE_CHECKING:
+    from spikevla_cli.vla.model import NavilaVLA
+
 _MIRROR_KIND = np.array([KINDS.index(MIRRORED.get(k, k)) for k in KINDS])  # kind id -> its mirrored kind id
 
 
 class SFTDataset(torch.utils.data.Dataset):
     """Samples of :func:`~spikevla_cli.vla.sft_data.load_shards`; item = one decision point."""
 
-    def __init__(self, frames: list[np.ndarray], samples: dict, instructions: Sequence[str], vla,
+    def __init__(self, frames: list[np.ndarray], samples: dict, instructions: Sequence[str], vla: NavilaVLA,
                  stop_duplicates: int = 1, limit: int | None = None, seed: int = 0,
                  turn_duplicates: int = 1, mirror: bool = False):  # fmt: skip
         self.frames, self.s = frames, samples

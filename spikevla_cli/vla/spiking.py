@@ -20,10 +20,10 @@ import json
 import os
 import shutil
 import tempfile
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import torch
 from torch import nn
@@ -67,7 +67,7 @@ class SpikeSettings:
                 "calibration": self.calibration}  # fmt: skip
 
 
-def _prefixed(fn, where: str):
+def _prefixed(fn: Callable[[], Any], where: str):
     try:
         return fn()
     except SpikevlaError as e:  # "spike_l.x=..." -> "agent.spike_l.x=..."

@@ -12,14 +12,30 @@ from __future__ import annotations
 
 import signal
 import time
+import types
 from collections.abc import Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from transformers import EvalPrediction, Trainer, TrainerCallback, TrainingArguments
+from transformers import (
+    EvalPrediction,
+    Trainer,
+    TrainerCallback,
+    TrainerControl,
+    TrainerState,
+    TrainingArguments,
+)
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vla.actions import KINDS
+
+if TYPE_CHECKING:
+    import torch
+    from torch import nn
+    from torch.nn.modules.module import _IncompatibleKeys
+
+    from spikevla_cli.tracking import TrackedRun
 
 _NAMES = {"loss": "train/loss", "learning_rate": "train/lr", "eval_loss": "eval/loss",
           "grad_norm": "train/grad_norm", "epoch": "train/epoch"}  # fmt: skip
@@ -31,7 +47,9 @@ class VLATrainer(Trainer):
     _tokens = 0
     _t_last = None
 
-    def compute_loss(self, model, inputs, return_outputs=False, **kw):
+    def compute_loss(
+        self, model: nn.Module, inputs: dict[str, Any], return_outputs: bool = False, **kw
+    ) -> torch.Tensor | tuple[torch.Tensor, Any]:
         self._tokens += int(inputs["attention_mask"].sum())
         return super().compute_loss(model, inputs, return_outputs=return_outputs, **kw)
 
@@ -43,7 +61,7 @@ class VLATrainer(Trainer):
             output_dir, unique_tensors(state_dict if state_dict is not None else self.model.state_dict())
         )
 
-    def _issue_warnings_after_load(self, load_result) -> None:
+    def _issue_warnings_after_load(self, load_result: _IncompatibleKeys) -> None:
         # Trainer loads a non-PreTrainedModel non-strictly; only the tied names _save dropped may be missing.
         sd = self.model.state_dict()
         missing = sorted(set(load_result.missing_keys) - (set(sd) - set(unique_tensors(sd))))
@@ -65,10 +83,17 @@ class VLATrainer(Trainer):
 class TrackerCallback(TrainerCallback):
     """Trainer logs -> the stage's MLflow run under the contract names (rank 0 only)."""
 
-    def __init__(self, tracker):
+    def __init__(self, tracker: TrackedRun):
         self.tracker = tracker
 
-    def on_log(self, args, state, control, logs=None, **kw):
+    def on_log(
+        self,
+        args: TrainingArguments,
+        state: TrainerState,
+        control: TrainerControl,
+        logs: dict[str, float] | None = None,
+        **kw,
+    ) -> None:
         if not state.is_world_process_zero or not logs:
             return
         out = {}
@@ -102,14 +127,16 @@ class SaveAndStopCallback(TrainerCallback):
         for sig, h in self._old.items():
             signal.signal(sig, h)
 
-    def _handle(self, signum, frame) -> None:
+    def _handle(self, signum: int, frame: types.FrameType | None) -> None:
         if (
             self.stop_signal is not None
         ):  # a second signal: stop now (exit 128 + signum, see signals.exit_code)
             raise KeyboardInterrupt(f"signal {signum}")
         self.stop_signal = signum
 
-    def on_step_end(self, args, state, control, **kw):
+    def on_step_end(
+        self, args: TrainingArguments, state: TrainerState, control: TrainerControl, **kw
+    ) -> TrainerControl:
         if self.stop_signal is not None:
             control.should_save = control.should_training_stop = True
         elif self.deadline is not None and time.monotonic() > self.deadline:
@@ -118,7 +145,7 @@ class SaveAndStopCallback(TrainerCallback):
             control.should_save = True
         return control
 
-    def on_save(self, args, state, control, **kw):
+    def on_save(self, args: TrainingArguments, state: TrainerState, control: TrainerControl, **kw) -> None:
         self.last = time.monotonic()
 
 

@@ -13,12 +13,17 @@ import logging
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from omegaconf import DictConfig, OmegaConf
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vln.dataset import SPLITS, VLNEpisode, load_r2r, load_rxr
+
+if TYPE_CHECKING:
+    from spikevla_cli.vln.embedded.locomotion import Controller
+    from spikevla_cli.vln.embedded.sim import SimConfig
+    from spikevla_cli.vln.evaluator import VLNEnv
 
 log = logging.getLogger(__name__)
 PROJECT_ROOT = Path(__file__).resolve().parents[2]
@@ -109,7 +114,7 @@ def select(episodes: list[VLNEpisode], limit: Any) -> list[VLNEpisode]:
     return episodes[: int(limit)]
 
 
-def sim_config(cfg: DictConfig):
+def sim_config(cfg: DictConfig) -> SimConfig:
     from spikevla_cli.vln.embedded.sim import SimConfig
 
     task, be = cfg.benchmark.task, cfg.backend
@@ -128,7 +133,12 @@ def sim_config(cfg: DictConfig):
     )
 
 
-def make_env(cfg: DictConfig, bench: Benchmark, episodes: list[VLNEpisode] | None = None, controller=None):
+def make_env(
+    cfg: DictConfig,
+    bench: Benchmark,
+    episodes: list[VLNEpisode] | None = None,
+    controller: Controller | None = None,
+) -> VLNEnv:
     """The backend named by ``backend.name`` (embedded | habitat) in ``backend.mode`` (discrete | legged).
 
     ``controller``: the legged mode's locomotion controller (built by the stage from backend.legged).

@@ -198,7 +198,7 @@ def load_rxr(
     data_dir: str | Path,
     split: str,
     roles: list[str] | tuple[str, ...] = ("guide",),
-    languages=("en-US", "en-IN"),
+    languages: list[str] | tuple[str, ...] = ("en-US", "en-IN"),
 ) -> list[VLNEpisode]:
     """RxR-CE split for the given roles, keeping instructions whose ``language`` is in ``languages`` (all if empty)."""
     d = split_dir(data_dir, split)

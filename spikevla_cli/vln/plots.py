@@ -3,13 +3,18 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from spikevla_cli.vln.embedded.house import House
 
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
-def plot_episode(ax, house: House | None, rec: dict, success_distance: float = 3.0) -> None:
+
+def plot_episode(ax: Axes, house: House | None, rec: dict, success_distance: float = 3.0) -> None:
     """Draw one episode record (JSONL format) into a matplotlib axis, plan frame (u = x, v = -z)."""
     import matplotlib.patches as mpatches
 
@@ -41,7 +46,7 @@ def plot_episode(ax, house: House | None, rec: dict, success_distance: float = 3
     ax.axis("off")
 
 
-def trajectory_figure(records: list[dict], houses: dict[str, House | None], cols: int = 4):
+def trajectory_figure(records: list[dict], houses: dict[str, House | None], cols: int = 4) -> Figure:
     """Grid of top-down plots; ``houses`` maps scene_id -> House (None: path only)."""
     import matplotlib
 

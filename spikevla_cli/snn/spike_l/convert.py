@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import copy
 from collections.abc import Iterable, Mapping, Sequence
+from typing import Any
 
 import torch
 from torch import nn
@@ -77,7 +78,7 @@ def _capture(model: nn.Module, block: nn.Module, batches: list[dict]) -> list[li
     """[args, kwargs, modality ids] that ``block`` receives for every calibration batch."""
     seen: list[list] = []
 
-    def hook(mod, args, kwargs):
+    def hook(mod: nn.Module, args: tuple[Any, ...], kwargs: dict[str, Any]) -> None:
         seen.append([list(args), dict(kwargs)])
         raise _Stop
 
@@ -130,7 +131,7 @@ def _groups(block: nn.Module, inputs: list[list]) -> list[list[str]]:
     for name, mod in block.named_modules():
         if isinstance(mod, nn.Linear):
 
-            def hook(m, args, _name=name):
+            def hook(m: nn.Module, args: tuple[torch.Tensor, ...], _name: str = name) -> None:
                 alive.append(args[0])
                 keys.setdefault(_name, id(args[0]))
 
@@ -157,7 +158,7 @@ def _collect(block: nn.Module, groups: list[list[str]], inputs: list[list], want
         entry = {"sal": SaliencyStats(lead.in_features), "h": None, "n": 0}
         acc.append(entry)
 
-        def hook(m, args, _e=entry):
+        def hook(m: nn.Module, args: tuple[torch.Tensor, ...], _e: dict[str, Any] = entry) -> None:
             x = args[0].detach()
             x2 = x.reshape(-1, x.shape[-1])
             ids = None
@@ -233,14 +234,16 @@ def _convert_block(block: nn.Module, inputs: list[list], cfg: SpikeLConfig) -> N
             _set(block, n, MemberLinear(unit, s, e))
 
 
-def _pop_modality(module, args, kwargs):
+def _pop_modality(
+    module: nn.Module, args: tuple[Any, ...], kwargs: dict[str, Any]
+) -> tuple[tuple[Any, ...], dict[str, Any]]:
     mask = kwargs.pop("modality_mask", None)
     module._spike_l_ctx = modality.use_modality(mask)
     module._spike_l_ctx.__enter__()
     return args, kwargs
 
 
-def _end_modality(module, args, kwargs, output):
+def _end_modality(module: nn.Module, args: tuple[Any, ...], kwargs: dict[str, Any], output: Any) -> None:
     ctx = getattr(module, "_spike_l_ctx", None)
     if ctx is not None:
         module._spike_l_ctx = None

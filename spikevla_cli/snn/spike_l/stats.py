@@ -15,6 +15,7 @@ from __future__ import annotations
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass
+from typing import Any
 
 import torch
 from torch import nn
@@ -57,14 +58,14 @@ class _DenseCounter:
             self.handles.append(head.register_forward_hook(self._head))
         self.handles.append(model.register_forward_pre_hook(self._top, with_kwargs=True))
 
-    def _top(self, mod, args, kwargs):
+    def _top(self, mod: nn.Module, args: tuple[Any, ...], kwargs: dict[str, Any]) -> None:
         x = kwargs.get("input_ids", kwargs.get("inputs_embeds"))
         if x is None and args:
             x = args[0]
         if x is not None:
             self.sequences += x.shape[0]
 
-    def _block(self, mod, args, kwargs):
+    def _block(self, mod: nn.Module, args: tuple[Any, ...], kwargs: dict[str, Any]) -> None:
         h = args[0] if args else kwargs["hidden_states"]
         b, n = h.shape[0], h.shape[1]
         cache = kwargs.get("cache", kwargs.get("past_key_values"))
@@ -77,11 +78,11 @@ class _DenseCounter:
         per_token = 2 * 2 * self.hidden + 2 * (hq + hk) * d + 2 * self.inter
         self.macs["elementwise"] += b * n * per_token + b * hq * n * nk
 
-    def _linear(self, mod, args, out):
+    def _linear(self, mod: nn.Linear, args: tuple[torch.Tensor, ...], out: torch.Tensor) -> None:
         x = args[0]
         self.linear_macs += x.numel() // x.shape[-1] * mod.in_features * mod.out_features
 
-    def _head(self, mod, args, out):
+    def _head(self, mod: nn.Linear, args: tuple[torch.Tensor, ...], out: torch.Tensor) -> None:
         x = args[0]
         self.macs["lm_head"] += x.numel() // x.shape[-1] * mod.in_features * mod.out_features
         self.macs["elementwise"] += 2 * x.numel()  # the final RMSNorm

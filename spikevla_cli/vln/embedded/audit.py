@@ -21,6 +21,7 @@ from spikevla_cli.vln.dataset import VLNEpisode
 from spikevla_cli.vln.embedded.generate import VISIBLE_PIXELS
 from spikevla_cli.vln.embedded.geodesic import VisGraph
 from spikevla_cli.vln.embedded.house import House
+from spikevla_cli.vln.embedded.sim import EmbeddedScene
 from spikevla_cli.vln.frames import heading_of_yaw, quat_to_yaw, to_plan
 
 
@@ -71,7 +72,7 @@ def geodesic_error(graph: VisGraph, lower: VisGraph, pairs: list[tuple[np.ndarra
     return err
 
 
-def mention_visibility(scene, ep: VLNEpisode, sensor_height: float) -> tuple[int, int]:
+def mention_visibility(scene: EmbeddedScene, ep: VLNEpisode, sensor_height: float) -> tuple[int, int]:
     """(grounded, total) landmark mentions of an episode (``info.landmarks``, written by the generator).
 
     Every frame of the reference path is a candidate: the ``gt_locations`` looking along the path (the last
@@ -101,7 +102,7 @@ def mention_visibility(scene, ep: VLNEpisode, sensor_height: float) -> tuple[int
     return ok, len(mentions)
 
 
-def blank_first_frame(scene, ep: VLNEpisode, sensor_height: float) -> bool:
+def blank_first_frame(scene: EmbeddedScene, ep: VLNEpisode, sensor_height: float) -> bool:
     house, names = scene.house, scene.body_names()
     p = to_plan(ep.start_position)
     seg = scene.segment(p, heading_of_yaw(quat_to_yaw(ep.start_rotation)), sensor_height, floors=True)

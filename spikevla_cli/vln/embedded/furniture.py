@@ -18,7 +18,7 @@ WHITE = (0.92, 0.92, 0.90)
 Part = tuple[str, tuple[float, float, float], tuple[float, float, float], tuple[float, float, float]]
 
 
-def _shade(rgb, k: float = DARK):
+def _shade(rgb: tuple[float, float, float], k: float = DARK):
     """A trim colour: darker for light colours, lighter for near-black ones (so it stays visible)."""
     if sum(rgb) / 3 < 0.2:
         return tuple(min(1.0, c + 0.35) for c in rgb)
@@ -32,7 +32,9 @@ def _local(o: Obstacle) -> tuple[float, float, float]:
     return (hu, hv, 2 * hz) if along_u else (hv, hu, 2 * hz)
 
 
-def _box(a: float, b: float, z: float, ha: float, hb: float, hz: float, rgb) -> tuple:
+def _box(
+    a: float, b: float, z: float, ha: float, hb: float, hz: float, rgb: tuple[float, float, float]
+) -> tuple:
     return ("box", (a, b, z), (ha, hb, hz), rgb)
 
 

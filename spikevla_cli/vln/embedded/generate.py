@@ -30,10 +30,11 @@ import numpy as np
 
 from spikevla_cli.vln.actions import STOP
 from spikevla_cli.vln.dataset import VLNEpisode, write_r2r
-from spikevla_cli.vln.embedded.house import House, generate_house
+from spikevla_cli.vln.embedded.geodesic import VisGraph
+from spikevla_cli.vln.embedded.house import House, Obstacle, Room, generate_house
 from spikevla_cli.vln.embedded.instructions import Route, describe_path, encode, generator_vocab
 from spikevla_cli.vln.embedded.scene_xml import house_mjcf, write_textures
-from spikevla_cli.vln.embedded.sim import DiscreteSim, SimConfig
+from spikevla_cli.vln.embedded.sim import DiscreteSim, EmbeddedScene, SimConfig
 from spikevla_cli.vln.frames import quat_to_yaw, to_habitat, to_plan, yaw_to_quat
 
 VERSION = "embedded-v3"  # v3: corridor houses of 9-20 rooms, exact geodesics, grounded instructions
@@ -84,7 +85,9 @@ def _distance_weight(d: float) -> float:
     return 1.0
 
 
-def _point_in(graph, room, rng, clearance: float = 0.35) -> np.ndarray | None:
+def _point_in(
+    graph: VisGraph, room: Room, rng: np.random.Generator, clearance: float = 0.35
+) -> np.ndarray | None:
     u0, v0, u1, v1 = room.bounds
     for _ in range(40):
         p = np.array([rng.uniform(u0 + 0.3, u1 - 0.3), rng.uniform(v0 + 0.3, v1 - 0.3)])
@@ -93,7 +96,7 @@ def _point_in(graph, room, rng, clearance: float = 0.35) -> np.ndarray | None:
     return None
 
 
-def _goal_near(graph, house: House, ob, rng) -> np.ndarray | None:
+def _goal_near(graph: VisGraph, house: House, ob: Obstacle, rng: np.random.Generator) -> np.ndarray | None:
     """A navigable point 0.5-0.9 m in front of a piece of furniture, inside its room."""
     f = np.array([math.cos(ob.facing), math.sin(ob.facing)])
     t = np.array([-f[1], f[0]])
@@ -105,7 +108,7 @@ def _goal_near(graph, house: House, ob, rng) -> np.ndarray | None:
     return None
 
 
-def _start_heading(graph, p: np.ndarray, rng) -> float | None:
+def _start_heading(graph: VisGraph, p: np.ndarray, rng: np.random.Generator) -> float | None:
     """A random multiple of 15 deg with >= 2.5 m (else >= 1.5 m) of open view ahead (R2R starts face into
     the scene; a first frame that is a bare wall tells a follower nothing)."""
     hs = [math.radians(15 * int(k)) for k in rng.permutation(24)]
@@ -156,7 +159,7 @@ def rollout_follower(
     return locs, acts, heads, reached
 
 
-def visible_landmarks(scene, locs: list[list[float]], heads: list[float], sensor_height: float,
+def visible_landmarks(scene: EmbeddedScene, locs: list[list[float]], heads: list[float], sensor_height: float,
                       candidates: list) -> set[str]:  # fmt: skip
     """Names of the ``candidates`` covering >= VISIBLE_PIXELS of a segmentation render from some reference frame.
 

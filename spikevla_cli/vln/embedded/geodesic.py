@@ -71,7 +71,7 @@ class Geometry:
         inside = (pts[:, 0] > 0) & (pts[:, 0] < W) & (pts[:, 1] > 0) & (pts[:, 1] < D)
         return inside & (self.clearance(pts) >= radius - EPS)
 
-    def grown(self, radius: float):
+    def grown(self, radius: float) -> shapely.Geometry:
         """The obstacles grown by ``radius`` (minus 1 um, so tangent segments do not touch) as one prepared
         shapely geometry; arcs are 64-gons inscribed in the true circle (they cut it by < 0.2 mm)."""
         key = round(float(radius), 9)
@@ -179,7 +179,9 @@ class VisGraph:
         self._fields: dict[tuple[float, float], tuple[np.ndarray, np.ndarray]] = {}
 
     @staticmethod
-    def _add_poly(poly, pts, prev, nxt) -> None:
+    def _add_poly(
+        poly: list[np.ndarray], pts: list[np.ndarray], prev: list[np.ndarray], nxt: list[np.ndarray]
+    ) -> None:
         for j, p in enumerate(poly):
             pts.append(p)
             prev.append(poly[j - 1])

@@ -40,7 +40,7 @@ def _wall(name: str, u0: float, v0: float, u1: float, v1: float) -> Obstacle:
     return Obstacle(name, "box", (cu, cv), (hu, hv, WALL_H / 2), (0.9, 0.89, 0.86))
 
 
-def _split(rng, total: float, lo: float, hi: float) -> list[float]:
+def _split(rng: np.random.Generator, total: float, lo: float, hi: float) -> list[float]:
     """Cut ``total`` metres into widths in ``[lo, hi]`` (as many as fit, randomly sized)."""
     n = max(1, int(round(total / rng.uniform(lo, hi))))
     while n > 1 and total / n < lo:
@@ -49,7 +49,7 @@ def _split(rng, total: float, lo: float, hi: float) -> list[float]:
     return list(w / w.sum() * total)
 
 
-def _layout(rng) -> tuple[float, list[tuple[float, float, bool]], list[list[float]]]:
+def _layout(rng: np.random.Generator) -> tuple[float, list[tuple[float, float, bool]], list[list[float]]]:
     """Width, bands ``(v0, v1, is_hallway)`` from south to north, and the u cuts of each band's rooms."""
     W = float(rng.uniform(18.0, 24.0))
     depths, hall = [rng.uniform(4.0, 5.4), rng.uniform(1.8, 2.2), rng.uniform(4.0, 5.4)], 1
@@ -169,7 +169,7 @@ def generate_house(index: int, seed: int = 0) -> House:
     return house
 
 
-def _room_kinds(rng, n: int) -> list[str]:
+def _room_kinds(rng: np.random.Generator, n: int) -> list[str]:
     """Room kinds for ``n`` rooms: one living room and kitchen, the rest drawn with repeats (bedrooms...)."""
     names = [k for k, _ in ROOM_KINDS]
     p = np.array([w for _, w in ROOM_KINDS], dtype=float)
@@ -195,7 +195,7 @@ def _seg(name: str, fixed: float, a: float, b: float, vertical: bool) -> list[Ob
     return [_wall(name, fixed, a, fixed, b) if vertical else _wall(name, a, fixed, b, fixed)]
 
 
-def _furnish(house: House, rng) -> None:
+def _furnish(house: House, rng: np.random.Generator) -> None:
     """2-4 pieces per room (1-2 small ones in the hallway), (colour, kind) unique within a room."""
     centres = [d.pos for d in house.doors]
     for room in house.rooms:
@@ -219,7 +219,13 @@ def _furnish(house: House, rng) -> None:
 
 
 def _place(
-    rng, room: Room, colour: str, kind: str, doors, placed: list[Obstacle], name: str
+    rng: np.random.Generator,
+    room: Room,
+    colour: str,
+    kind: str,
+    doors: list[tuple[float, float]],
+    placed: list[Obstacle],
+    name: str,
 ) -> Obstacle | None:
     """Furniture against a random wall of ``room``; None if it would block a door or touch another piece."""
     shape, length, depth, height = FURNITURE[kind]

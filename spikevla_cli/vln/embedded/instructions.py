@@ -41,7 +41,7 @@ class Route:
     mentioned: list[str] = field(default_factory=list)  # filled by describe_path: Obstacle.names it names
 
 
-def _pick(rng, options: list[str]) -> str:
+def _pick(rng: np.random.Generator, options: list[str]) -> str:
     return str(options[int(rng.integers(len(options)))])
 
 
@@ -58,7 +58,7 @@ def _turn_word(delta: float) -> tuple[str | None, bool]:
 class Namer:
     """Unambiguous, varied names for the rooms and furniture of one house."""
 
-    def __init__(self, house: House, rng):
+    def __init__(self, house: House, rng: np.random.Generator):
         self.house, self.rng = house, rng
         self.kind_count: dict[str, int] = {}
         for r in house.rooms:
@@ -198,7 +198,7 @@ def _dedupe(events: list[tuple]) -> list[tuple[str, int, str | None]]:
     return out
 
 
-def _sentences(phrases: list[str], rng) -> str:
+def _sentences(phrases: list[str], rng: np.random.Generator) -> str:
     """Join phrases with varied connectors into capitalised sentences."""
     text = phrases[0]
     for p in phrases[1:]:

@@ -9,6 +9,7 @@ from __future__ import annotations
 import json
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -109,7 +110,7 @@ class House:
         return House.from_json(path.read_text(), str(path))
 
 
-def _rounded(x):
+def _rounded(x: Any) -> Any:
     """Floats rounded to mm (compact, platform-independent JSON); the geometry is defined by the rounded values."""
     if isinstance(x, float):
         return round(x, 4)

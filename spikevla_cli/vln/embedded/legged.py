@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Sequence
 from pathlib import Path
 
 import mujoco
@@ -32,7 +33,9 @@ from spikevla_cli.vln.frames import heading_of_yaw, quat_to_yaw, to_habitat, to_
 JOINTS = [f"{leg}_{part}_joint" for leg in ("FL", "FR", "RL", "RR") for part in ("hip", "thigh", "calf")]
 
 
-def build_legged_model(house: House, ctrl, cfg: SimConfig, cam_pos) -> mujoco.MjModel:
+def build_legged_model(
+    house: House, ctrl: Controller, cfg: SimConfig, cam_pos: Sequence[float]
+) -> mujoco.MjModel:
     """Menagerie Go2 (PD servos with the controller's gains and solver settings) + the house + a trunk camera."""
     # the policy helper's public loader (offline menagerie via MENAGERIE_ROOT)
     from spikevla_cli.envs.go2_base import load_go2_spec

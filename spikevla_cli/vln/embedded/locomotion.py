@@ -14,9 +14,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from torch import nn
 
 HOME = np.array([0.0, 0.9, -1.8] * 4)  # menagerie go2.xml keyframe "home", policy order FL, FR, RL, RR
 HIPS = np.array(
@@ -61,7 +64,7 @@ class SpikeAController:
         meta: the checkpoint's ``infos.spikevla`` dict (env physics, action scale/clip, policy name).
     """
 
-    def __init__(self, actor, meta: dict):
+    def __init__(self, actor: nn.Module, meta: dict):
         import torch
         from tensordict import TensorDict
 

@@ -14,6 +14,7 @@ navigation policy needs. The camera ``ego`` is posed per step by the simulator.
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -21,7 +22,7 @@ import numpy as np
 
 from spikevla_cli.vln.embedded.catalogue import FLOOR_MATERIALS, WALL_PAINTS
 from spikevla_cli.vln.embedded.furniture import furniture_parts
-from spikevla_cli.vln.embedded.house import DOOR_H, DOOR_W, WALL_H, WALL_T, House
+from spikevla_cli.vln.embedded.house import DOOR_H, DOOR_W, WALL_H, WALL_T, House, Obstacle, Room
 
 PICTURES = ("astronaut", "chelsea", "coffee", "rocket", "camera", "logo", "moon", "clock")
 TEXTURES = ("wood", "tiles", "carpet", "stone")
@@ -103,7 +104,7 @@ def scene_geoms(house: House) -> list[Geom]:
     return out
 
 
-def _wall_runs(house: House, r, side: int) -> list[tuple[float, float]]:
+def _wall_runs(house: House, r: Room, side: int) -> list[tuple[float, float]]:
     """Stretches ``(a, b)`` along side ``side`` (0 S, 1 N, 2 W, 3 E) of room ``r`` not cut by a doorway."""
     u0, v0, u1, v1 = r.bounds
     lo, hi = (u0, u1) if side < 2 else (v0, v1)
@@ -122,7 +123,7 @@ def _wall_runs(house: House, r, side: int) -> list[tuple[float, float]]:
     return [(x, y) for x, y in runs if y - x > 0.02]
 
 
-def _paint(house: House, r, rgb) -> list[Geom]:
+def _paint(house: House, r: Room, rgb: tuple[float, float, float]) -> list[Geom]:
     """Painted panels 5 mm proud of the room's walls (its own colour on its side of a shared wall)."""
     u0, v0, u1, v1 = r.bounds
     out = []
@@ -157,7 +158,7 @@ def _paint(house: House, r, rgb) -> list[Geom]:
     return out
 
 
-def _pictures(house: House, r, index: int) -> list[Geom]:
+def _pictures(house: House, r: Room, index: int) -> list[Geom]:
     """0-2 framed photographs at eye height on free stretches of the room's walls (not behind furniture)."""
     if r.kind == "hallway" and index % 2:
         return []
@@ -183,7 +184,7 @@ def _pictures(house: House, r, index: int) -> list[Geom]:
     return out
 
 
-def _in_front(o, side: int, mid: float, r) -> bool:
+def _in_front(o: Obstacle, side: int, mid: float, r: Room) -> bool:
     along = o.center[0] if side < 2 else o.center[1]
     ext = o.size[0] if side < 2 else o.size[1]
     near = abs(
@@ -194,11 +195,11 @@ def _in_front(o, side: int, mid: float, r) -> bool:
     return abs(along - mid) < ext + 0.5 and near < 1.2
 
 
-def _f(x) -> str:
+def _f(x: Iterable[float]) -> str:
     return " ".join(f"{v:.3f}" for v in x)
 
 
-def _size(typ: str, s) -> str:
+def _size(typ: str, s: Sequence[float]) -> str:
     return _f(s[: {"box": 3, "cylinder": 2, "sphere": 1}[typ]])
 
 

@@ -9,6 +9,7 @@ is read by our loader and handed over as a habitat Dataset. ``backend.simulator=
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -152,7 +153,7 @@ class HabitatEnv:
             return self._obs_last
         return self._obs(self.env.step(int(action)))
 
-    def _obs(self, obs) -> dict:
+    def _obs(self, obs: Mapping[str, Any]) -> dict:
         out = dict(obs)
         out["position"] = self.position
         if "shortest_path_sensor" in out:

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -31,6 +31,12 @@ from habitat.core.simulator import AgentState, RGBSensor, Sensor, SensorSuite, S
 from spikevla_cli.vln import metrics as M  # noqa: E402
 from spikevla_cli.vln.embedded.sim import DiscreteSim, SimConfig  # noqa: E402
 from spikevla_cli.vln.frames import quat_to_yaw, to_plan  # noqa: E402
+
+if TYPE_CHECKING:
+    from habitat.core.dataset import Episode
+    from habitat.core.embodied_task import EmbodiedTask
+    from habitat.core.simulator import Observations
+    from habitat.tasks.nav.nav import NavigationEpisode
 
 
 # ---- configs -----------------------------------------------------------------------------------------------
@@ -88,12 +94,12 @@ class _Base(Measure):
 class SpikevlaOracleSuccess(_Base):
     cls_uuid = "oracle_success"
 
-    def reset_metric(self, *args: Any, episode, task, **kwargs: Any):
+    def reset_metric(self, *args: Any, episode: Episode, task: EmbodiedTask, **kwargs: Any) -> None:
         task.measurements.check_measure_dependencies(self.uuid, ["distance_to_goal"])
         self._metric = 0.0
         self.update_metric(episode=episode, task=task)
 
-    def update_metric(self, *args: Any, episode, task, **kwargs: Any):
+    def update_metric(self, *args: Any, episode: Episode, task: EmbodiedTask, **kwargs: Any) -> None:
         d = task.measurements.measures["distance_to_goal"].get_metric()
         self._metric = float(self._metric or d < self._config.success_distance)
 
@@ -102,10 +108,10 @@ class SpikevlaOracleSuccess(_Base):
 class SpikevlaPathLength(_Base):
     cls_uuid = "path_length"
 
-    def reset_metric(self, *args: Any, episode, task, **kwargs: Any):
+    def reset_metric(self, *args: Any, episode: Episode, task: EmbodiedTask, **kwargs: Any) -> None:
         self._prev, self._metric = self._pos(), 0.0
 
-    def update_metric(self, *args: Any, episode, task, **kwargs: Any):
+    def update_metric(self, *args: Any, episode: Episode, task: EmbodiedTask, **kwargs: Any) -> None:
         p = self._pos()
         self._metric += float(np.linalg.norm(np.subtract(p, self._prev)))
         self._prev = p
@@ -115,10 +121,10 @@ class SpikevlaPathLength(_Base):
 class SpikevlaStepsTaken(_Base):
     cls_uuid = "steps_taken"
 
-    def reset_metric(self, *args: Any, episode, task, **kwargs: Any):
+    def reset_metric(self, *args: Any, episode: Episode, task: EmbodiedTask, **kwargs: Any) -> None:
         self._metric = 0
 
-    def update_metric(self, *args: Any, episode, task, **kwargs: Any):
+    def update_metric(self, *args: Any, episode: Episode, task: EmbodiedTask, **kwargs: Any) -> None:
         self._metric += 1
 
 
@@ -134,12 +140,12 @@ class SpikevlaNDTW(_Base):
         for p in filter(None, str(config.gt_path).split(",")):
             self._gt.update(_read_gz_json(Path(p)))
 
-    def reset_metric(self, *args: Any, episode, task, **kwargs: Any):
+    def reset_metric(self, *args: Any, episode: Episode, task: EmbodiedTask, **kwargs: Any) -> None:
         self._locations: list[list[float]] = []
         self._ref = self._gt.get(str(episode.episode_id), {}).get("locations", [])
         self.update_metric(episode=episode, task=task)
 
-    def update_metric(self, *args: Any, episode, task, **kwargs: Any):
+    def update_metric(self, *args: Any, episode: Episode, task: EmbodiedTask, **kwargs: Any) -> None:
         p = self._pos()
         if not self._locations or p != self._locations[-1]:  # VLN-CE: exact-equality dedup
             self._locations.append(p)
@@ -153,11 +159,11 @@ class SpikevlaNDTW(_Base):
 class SpikevlaSDTW(_Base):
     cls_uuid = "sdtw"
 
-    def reset_metric(self, *args: Any, episode, task, **kwargs: Any):
+    def reset_metric(self, *args: Any, episode: Episode, task: EmbodiedTask, **kwargs: Any) -> None:
         task.measurements.check_measure_dependencies(self.uuid, ["ndtw", "success"])
         self.update_metric(episode=episode, task=task)
 
-    def update_metric(self, *args: Any, episode, task, **kwargs: Any):
+    def update_metric(self, *args: Any, episode: Episode, task: EmbodiedTask, **kwargs: Any) -> None:
         ms = task.measurements.measures
         self._metric = float(ms["success"].get_metric()) * float(ms["ndtw"].get_metric())
 
@@ -179,7 +185,7 @@ class SpikevlaShortestPathSensor(Sensor):
     def _get_observation_space(self, *args: Any, **kwargs: Any):
         return spaces.Box(low=0, high=3, shape=(1,), dtype=np.int64)
 
-    def get_observation(self, *args: Any, episode, **kwargs: Any):
+    def get_observation(self, *args: Any, episode: NavigationEpisode, **kwargs: Any) -> np.ndarray:
         goal = episode.goals[0].position
         if hasattr(self._sim, "oracle_action"):
             return np.array([self._sim.oracle_action(goal)])
@@ -203,7 +209,7 @@ class EmbeddedRGBSensor(RGBSensor):
     def _get_observation_space(self, *args: Any, **kwargs: Any):
         return spaces.Box(low=0, high=255, shape=(self._cfg.height, self._cfg.width, 3), dtype=np.uint8)
 
-    def get_observation(self, sim_obs: dict, *args: Any, **kwargs: Any):
+    def get_observation(self, sim_obs: dict, *args: Any, **kwargs: Any) -> np.ndarray:
         return sim_obs["rgb"]
 
 
@@ -232,7 +238,7 @@ class EmbeddedSim(Simulator):
         return self._sensor_suite
 
     @property
-    def action_space(self):
+    def action_space(self) -> spaces.Discrete:
         return spaces.Discrete(4)
 
     def seed(self, seed: int) -> None:
@@ -243,7 +249,7 @@ class EmbeddedSim(Simulator):
         self._dsim.load_scene(str(config.scene))
         self._dsim.goal_uv = to_plan(episode.goals[0].position) if episode is not None else np.zeros(2)
 
-    def reset(self):
+    def reset(self) -> Observations:
         agent = (
             self.habitat_config.agents.main_agent
         )  # NavigationTask.overwrite_sim_config wrote the start pose
@@ -252,7 +258,7 @@ class EmbeddedSim(Simulator):
         self._dsim.collided = False
         return self._observe()
 
-    def step(self, action: int | None, *args: Any, **kwargs: Any):
+    def step(self, action: int | None, *args: Any, **kwargs: Any) -> Observations:
         self._dsim.step(action)
         return self._observe()
 

@@ -31,7 +31,7 @@ def _stub(name: str, **attrs) -> None:
     sys.modules.setdefault(name, mod)
 
 
-def import_habitat():
+def import_habitat() -> types.ModuleType:
     """Return the ``habitat`` package, installing the stand-ins first when habitat-sim is missing."""
     if "habitat" in sys.modules:
         return sys.modules["habitat"]
