@@ -52,6 +52,8 @@ def main() -> None:
     ap.add_argument("--text-tokens", type=int, default=48)
     ap.add_argument("--hidden", type=int, default=256)
     ap.add_argument("--layers", type=int, default=4)
+    ap.add_argument("--intermediate", type=int, help="MLP width (default 4 x hidden)")
+    ap.add_argument("--heads", type=int, help="attention heads (default hidden / 64)")
     ap.add_argument("--vocab", type=int, default=1024)
     ap.add_argument("--batches", type=int, nargs="+", default=[1, 8])
     ap.add_argument("--repeats", type=int, default=7)
@@ -71,9 +73,9 @@ def main() -> None:
     torch.manual_seed(0)
     llm_cfg = LlamaConfig(
         hidden_size=args.hidden,
-        intermediate_size=4 * args.hidden,
+        intermediate_size=args.intermediate or 4 * args.hidden,
         num_hidden_layers=args.layers,
-        num_attention_heads=max(1, args.hidden // 64),
+        num_attention_heads=args.heads or max(1, args.hidden // 64),
         vocab_size=args.vocab,
     )
     ann = LlamaForCausalLM(llm_cfg).eval()
