@@ -1,12 +1,13 @@
 #!/usr/bin/env python
 """Spike-L simulation cost: wall time of one spiking LLM forward over the ANN's (target ratio <= 2.0).
 
-    python scripts/bench_spike_l.py [--frames 8] [--tokens-per-frame 16] [--text-tokens 48] [--hidden 256]
-        [--layers 4] [--batches 1 8] [--repeats 7] [--threads 1] [--timesteps 16] [--merge-window 8]
-        [--salient-fraction 0.1] [--json]
+    python scripts/bench_spike_l.py [--frames 8] [--tokens-per-frame 4] [--text-tokens 56] [--hidden 128]
+        [--intermediate 352] [--heads 4] [--layers 4] [--vocab 2048] [--batches 1 8] [--repeats 7] [--threads 1]
+        [--timesteps 16] [--merge-window 8] [--salient-fraction 0.1] [--json]
 
-A random LlamaForCausalLM built from config (the tiny VLA's LLM shape: width 256, 4 layers; NaVILA's token
-layout: frames x tokens per frame visual tokens, then the text) is converted with conf/spike_l/default.yaml's
+A random LlamaForCausalLM built from config (the defaults are the shipped embedded VLA's LLM shape and sequence:
+width 128, MLP 352, 4 heads, 4 layers, 2,048 tokens; 8 frames x 4 visual tokens, then 56 text tokens = 88, as in
+data/checkpoints/vla_embedded; NaVILA's token layout) is converted with conf/spike_l/default.yaml's
 settings on 4 calibration batches, then the ANN forward and the spiking forward (the same call, with the
 modality mask) are timed interleaved in ONE process, so load from other processes hits both alike; medians.
 With --json the last line is a JSON object with ``ratio`` (median times, the worst of the batch sizes), one ratio
@@ -48,13 +49,13 @@ def _inputs(model, batch: int, n_vis: int, n_txt: int, seed: int) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--frames", type=int, default=8)
-    ap.add_argument("--tokens-per-frame", type=int, default=16)
-    ap.add_argument("--text-tokens", type=int, default=48)
-    ap.add_argument("--hidden", type=int, default=256)
+    ap.add_argument("--tokens-per-frame", type=int, default=4)
+    ap.add_argument("--text-tokens", type=int, default=56)
+    ap.add_argument("--hidden", type=int, default=128)
     ap.add_argument("--layers", type=int, default=4)
-    ap.add_argument("--intermediate", type=int, help="MLP width (default 4 x hidden)")
-    ap.add_argument("--heads", type=int, help="attention heads (default hidden / 64)")
-    ap.add_argument("--vocab", type=int, default=1024)
+    ap.add_argument("--intermediate", type=int, default=352, help="MLP width (0: 4 x hidden)")
+    ap.add_argument("--heads", type=int, default=4, help="attention heads (0: hidden / 64)")
+    ap.add_argument("--vocab", type=int, default=2048)
     ap.add_argument("--batches", type=int, nargs="+", default=[1, 8])
     ap.add_argument("--repeats", type=int, default=7)
     ap.add_argument("--threads", type=int, default=1)
