@@ -72,6 +72,7 @@ class PolicyRunner(OnPolicyRunner):
         self.cd_gen = torch.Generator().manual_seed(0)
         self.last_command_dependence = float("nan")
         self.deadline = float("inf")  # time.time() after which the run stops at the next iteration boundary
+        self.t_start = time.time()  # provenance wall_s counts from here (the stage moves it to its own start)
         self._log = self.logger.log
         self.logger.log = self._after_iteration  # type: ignore[method-assign]
 

@@ -118,7 +118,6 @@ def make_runner(
     }
     runner = PolicyRunner(env, tc, meta, str(log_dir) if log_dir else None, "cpu",
                           int(cfg.train.get("command_dependence_every", 10)))  # fmt: skip
-    runner.t_start = time.time()
     return runner
 
 

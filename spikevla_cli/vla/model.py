@@ -266,10 +266,11 @@ class NavilaVLA(nn.Module):
             llm.save_pretrained(out / "llm")
         else:  # a cast state dict, one cast per storage so tied weights stay tied; config.json gets the dtype
             cast: dict[int, torch.Tensor] = {}
-            sd = {
-                k: cast.setdefault(v.data_ptr(), v.to(llm_dtype)) if v.is_floating_point() else v
-                for k, v in llm.state_dict().items()
-            }
+            sd = {}
+            for k, v in llm.state_dict().items():
+                if v.is_floating_point() and v.data_ptr() not in cast:
+                    cast[v.data_ptr()] = v.to(llm_dtype)
+                sd[k] = cast[v.data_ptr()] if v.is_floating_point() else v
             llm.save_pretrained(out / "llm", state_dict=sd)
             conf = out / "llm" / "config.json"  # HF writes the live model's dtype
             conf.write_text(json.dumps({**json.loads(conf.read_text()), "dtype": str(llm_dtype).split(".")[-1]},
