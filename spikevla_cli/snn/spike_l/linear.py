@@ -19,24 +19,41 @@ event). For power-of-two levels this is the one-SOP-per-graded-spike rule of Spi
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import torch
 from torch import nn
 
 from spikevla_cli.snn.spike_l import modality
-from spikevla_cli.snn.spike_l.neuron import _EPS, if_spikes_into, spike_tokens, token_code
+from spikevla_cli.snn.spike_l.neuron import _EPS, if_counts_into, spike_tokens, token_code
 
 CHUNK_ELEMENTS = (
     2**18
 )  # input elements encoded per chunk (1 MiB of float32: mostly cache-resident across the passes)
 
 
-def popcount(s: torch.Tensor, levels: int) -> torch.Tensor:
+def level_histogram(s: torch.Tensor, levels: int) -> list[int]:
+    """How many entries of the integer-valued float tensor ``s`` (values in 0..levels) hold each level."""
+    return torch.bincount(s.reshape(-1).to(torch.int64), minlength=int(levels) + 1).tolist()
+
+
+def popcount(s: torch.Tensor, levels: int) -> int:
     """Total set bits of the integer-valued float tensor ``s`` with values in 0..levels."""
-    v = s.to(torch.int64)
-    total = torch.zeros((), dtype=torch.int64)
-    for b in range(max(1, int(levels).bit_length())):
-        total += ((v >> b) & 1).sum()
-    return total
+    return sum(count * v.bit_count() for v, count in enumerate(level_histogram(s, levels)))
+
+
+class _Split(NamedTuple):
+    """One modality's encoding plan: branches [(channel index, merged steps)] (rest, then salient); the stacked
+    weights (K', O): each branch's columns W_b^T once per merged step, then one rowsum(W_b) row per branch;
+    ``gather`` (branches * width,) the channels of every branch padded to ``width``; 1 / (L T_b) per branch;
+    ``columns`` the widths of the encoder output's parts: T_b k_b per branch, then one zero-point column each."""
+
+    branches: list[tuple[torch.Tensor, int]]
+    weights: torch.Tensor
+    gather: torch.Tensor
+    width: int
+    inv_steps: torch.Tensor
+    columns: list[int]
 
 
 class SpikeLinear(nn.Module):
@@ -70,6 +87,7 @@ class SpikeLinear(nn.Module):
         self.merged_steps, self.merge_window = int(merged_steps), int(merge_window)
         self.alpha, self.beta = float(alpha), float(beta)
         self.record = False
+        self._levels = torch.tensor(float(self.merge_window))  # L as a 0-dim tensor: one op for L / range
         self._split: dict[int, tuple] = {}  # per modality: branches and stacked weights (simulation cache)
         self._cache: tuple | None = None
         self.reset_stats()
@@ -86,9 +104,8 @@ class SpikeLinear(nn.Module):
         """Zero the counters: tokens, spike slots, nonzero spikes, fine spikes, SOPs, dense MACs."""
         self.stats = dict.fromkeys(("tokens", "slots", "events", "fine_spikes", "sops", "extra_macs"), 0)
 
-    def _branches(self, m: int) -> tuple[list[tuple[torch.Tensor, int]], torch.Tensor]:
-        """Modality m's branches [(channel index, merged steps)] (rest, then salient) and the stacked weights
-        (K', O): each branch's columns W_b^T once per merged step, then one rowsum(W_b) row per branch (cached)."""
+    def _branches(self, m: int) -> _Split:
+        """Modality m's branches (rest, then salient), their stacked weights and the joint gather (cached)."""
         if m not in self._split:
             mask = self.salient[m]
             branches, rows, sums = [], [], []
@@ -101,7 +118,20 @@ class SpikeLinear(nn.Module):
                     branches.append((idx, steps))
                     rows += [w.t()] * steps
                     sums.append(w.float().sum(1, keepdim=True).t().to(w.dtype))
-            self._split[m] = (branches, torch.cat(rows + sums, 0).contiguous())
+            # every branch padded to the widest by repeating its own first channel: min and max are unchanged
+            width = max(idx.numel() for idx, _ in branches)
+            gather = torch.cat([torch.cat([idx, idx[:1].expand(width - idx.numel())]) for idx, _ in branches])
+            steps = torch.tensor([float(t) for _, t in branches], device=self.weight.device)
+            columns = [idx.numel() * t for idx, t in branches] + [len(branches)]
+            inv_steps = (1.0 / (steps * self.merge_window)).view(-1, 1)  # (branches, 1) against (n, branches, 1)
+            self._split[m] = _Split(
+                branches,
+                torch.cat(rows + sums, 0).contiguous(),
+                gather,
+                width,
+                inv_steps,
+                columns,
+            )
         return self._split[m]
 
     def _run(self, x: torch.Tensor, m: int, y: torch.Tensor) -> None:
@@ -113,20 +143,28 @@ class SpikeLinear(nn.Module):
         the accumulated output: the same numbers by linearity, one pass over k inputs instead of O outputs.
         The operation counts charge it where an event-driven chip applies it (2 MACs per output and branch).
         """
-        branches, wt = self._branches(m)
-        n = x.numel() // self.in_features
-        x = x.reshape(
-            n, self.in_features
-        )  # a strided token range: one block copy (index_select on it is slow)
-        gathered = [x.index_select(1, idx).float() for idx, _ in branches]
+        split = self._branches(m)
+        c = self.weight.shape[1]
+        n = x.numel() // c
+        x = x.reshape(n, c)  # a strided token range: one block copy (index_select on it is slow)
+        # all branches in one gather, (n, branches, widest): their statistics then cost one op for all
+        gathered = x.index_select(1, split.gather).float().view(n, len(split.branches), split.width)
         out = (
             y.view(n, self.out_features)
             if y.is_contiguous()
             else torch.empty(n, self.out_features, dtype=y.dtype, device=y.device)
         )
-        rows = max(1, CHUNK_ELEMENTS // self.in_features)
+        wt = split.weights
+        rows = max(1, CHUNK_ELEMENTS // c)
+        if n <= rows and out.data_ptr() == y.data_ptr():  # one chunk, written in place (batch 1 and most calls)
+            inp = self._encode(gathered, split).to(wt.dtype)
+            if self.bias is None:
+                torch.mm(inp, wt, out=out)
+            else:
+                torch.addmm(self.bias, inp, wt, out=out)
+            return
         for r0 in range(0, n, rows):  # row chunks keep the encoder's passes in cache
-            inp = self._encode([g[r0 : r0 + rows] for g in gathered], branches, wt.shape[0]).to(wt.dtype)
+            inp = self._encode(gathered[r0 : r0 + rows], split).to(wt.dtype)
             if self.bias is None:
                 torch.mm(inp, wt, out=out[r0 : r0 + rows])
             else:
@@ -134,38 +172,43 @@ class SpikeLinear(nn.Module):
         if out.data_ptr() != y.data_ptr() or not y.is_contiguous():
             y.copy_(out.view(y.shape))
 
-    def _encode(
-        self, xs: list[torch.Tensor], branches: list[tuple[torch.Tensor, int]], width: int
-    ) -> torch.Tensor:
-        """Spike tokens of every branch (inputs ``xs``, (n, k_b) each), scaled by V_th,b / T_b, then the zero
-        points: (n, K')."""
-        n = xs[0].shape[0]
-        inp = torch.empty(n, width, dtype=torch.float32, device=xs[0].device)
-        col, zcol = 0, width - len(branches)
-        for b, (xb, (idx, steps)) in enumerate(zip(xs, branches, strict=True)):
-            k = idx.numel()
-            lo, hi = xb.amin(1), xb.amax(1)
-            rng = (hi - lo).clamp_min_(_EPS)
-            dst = inp[:, col : col + steps * k]
-            if self.alpha == 1.0 and self.beta == 1.0:
-                if_spikes_into(dst, xb, lo, rng, steps, self.merge_window)
+    def _encode(self, xg: torch.Tensor, split: _Split) -> torch.Tensor:
+        """Spike tokens of every branch (inputs ``xg`` (n, branches, widest), padded), scaled by V_th,b / T_b,
+        then the zero points: (n, K'). Per-token statistics of all branches are computed together; per-branch
+        views come from one split/unbind each (at batch 1 Python indexing costs as much as the arithmetic)."""
+        n = xg.shape[0]
+        inp = torch.empty(n, split.weights.shape[0], dtype=torch.float32, device=xg.device)
+        *dsts, zero_points = inp.split(split.columns, 1)
+        # (n, branches, 1) statistics: unbind(1) then gives each branch's (n, 1) column without more ops
+        lo = torch.amin(xg, 2, keepdim=True, out=zero_points.unsqueeze(2))  # the zero points, written in place
+        rng = xg.amax(2, keepdim=True).sub_(lo).clamp_min_(_EPS)  # torch.aminmax is several times slower on CPU
+        fused = self.alpha == 1.0 and self.beta == 1.0
+        if fused:
+            a = torch.div(self._levels, rng)  # L / range
+            gains, lows = a.unbind(1), lo.unbind(1)
+        scales = rng.mul_(split.inv_steps).unbind(1)  # V_th,b / T_b = range_b / (L T_b)
+        for b, (xb, dst, (idx, steps)) in enumerate(zip(xg.unbind(1), dsts, split.branches, strict=True)):
+            if idx.numel() < split.width:
+                xb = xb[:, : idx.numel()]
+            if fused:
+                if_counts_into(dst, xb, lows[b], gains[b], steps)
             else:
                 r, _, _ = token_code(xb, self.merge_window)
                 s = spike_tokens(r, steps, self.merge_window, self.alpha, self.beta)
                 dst.copy_(s.permute(1, 0, 2).reshape(n, -1))
             if self.record:
                 self._count(dst, n)
-            dst.mul_((rng / (self.merge_window * steps))[:, None])  # V_th,b / T_b, V_th,b = range_b / L
-            inp[:, zcol + b] = lo
-            col += steps * k
+            dst.mul_(scales[b])
         return inp
 
     def _count(self, s: torch.Tensor, n: int) -> None:
+        """Add the counts of spike tokens ``s`` (levels 0..L) of n tokens: one histogram gives all of them."""
+        hist = level_histogram(s, self.merge_window)
         st = self.stats
         st["slots"] += s.numel()
-        st["events"] += int(torch.count_nonzero(s))
-        st["fine_spikes"] += int(s.sum())
-        st["sops"] += int(popcount(s, self.merge_window)) * self.out_features
+        st["events"] += s.numel() - hist[0]
+        st["fine_spikes"] += sum(v * count for v, count in enumerate(hist))
+        st["sops"] += sum(v.bit_count() * count for v, count in enumerate(hist)) * self.out_features
         st["extra_macs"] += 2 * n * self.out_features  # V_th/T_b scaling and z_b * rowsum per output
 
     @torch.no_grad()  # inference only: Spike-L is a training-free conversion
@@ -196,12 +239,12 @@ class SpikeLinear(nn.Module):
         if self.record:
             self.stats["tokens"] += x2.shape[0]
         y = y.to(x.dtype).view(*lead, self.out_features)
-        self._cache = (x, x._version, y)
+        self.__dict__["_cache"] = (x, x._version, y)  # plain attribute: nn.Module.__setattr__ is slow
         return y
 
     def clear(self) -> None:
         """Drop the shared-input cache (after each forward of the whole model)."""
-        self._cache = None
+        self.__dict__["_cache"] = None
 
 
 class MemberLinear(nn.Module):

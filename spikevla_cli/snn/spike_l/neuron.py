@@ -72,17 +72,46 @@ def if_spikes_into(
 ) -> torch.Tensor:
     """:func:`if_spike_tokens` of ``token_code(x)`` written into ``out`` (n, T_c' * k), step-major columns.
 
-    The same closed form, fused for speed: with u = L r = (x - z) L / range, N(j L) = floor(j u + 1/2).
     Args: x (n, k) branch inputs, lo/rng (n,) their per-token minimum and range.
     """
-    a = merge_window / rng
-    if merged_steps == 1:  # N(L) = floor(u + 1/2): one fused multiply-add, one floor
-        return torch.addcmul((INITIAL_POTENTIAL - lo * a)[:, None], x, a[:, None], out=out).floor_()
-    u = torch.addcmul((-lo * a)[:, None], x, a[:, None])  # u = L r in [0, L]
-    j = torch.arange(0, merged_steps + 1, dtype=u.dtype, device=u.device).view(-1, 1, 1)
-    counts = torch.floor_(j * u.unsqueeze(0) + INITIAL_POTENTIAL)  # N(j L), j = 0..T_c'
-    out.unflatten(1, (merged_steps, x.shape[1])).copy_((counts[1:] - counts[:-1]).permute(1, 0, 2))
+    a = rng.reciprocal().mul_(merge_window)  # L / range
+    return if_counts_into(out, x, lo[:, None], a[:, None], merged_steps)
+
+
+def if_counts_into(
+    out: torch.Tensor, x: torch.Tensor, lo: torch.Tensor, a: torch.Tensor, merged_steps: int
+) -> torch.Tensor:
+    """The closed form fused for speed: with u = L r = (x - lo) a, N(j L) = floor(j u + 1/2).
+
+    At batch 1 the tensors are small and the cost is the number of ops, so each line is one fused op: x - lo,
+    then one multiply-add and a floor for one step; for T_c' > 1 u, then j u + 1/2 for all j at once, a floor and
+    the differences N(j L) - N((j-1) L) in place, T_c' - 1 subtractions (N(0) = floor(1/2) = 0).
+    x - lo comes first: x a - lo a would cancel catastrophically when the range is small next to |lo| (a token
+    whose branch is constant has a = L / 1e-8), where x - lo is exact and gives no spike.
+    Args: out (n, T_c' * k), may be a column slice; x (n, k); lo, a (n, 1): minimum and L / range.
+    """
+    diff = x - lo
+    if merged_steps == 1:
+        return torch.addcmul(_HALF, diff, a, out=out).floor_()
+    counts = out.unflatten(1, (merged_steps, x.shape[1]))  # (n, T_c', k) view of the output columns
+    torch.addcmul(_HALF, diff.mul_(a).unsqueeze(1), _step_multipliers(merged_steps, diff), out=counts).floor_()
+    steps = counts.unbind(1)
+    for i in range(merged_steps - 1, 0, -1):  # from the last, so each step still subtracts an undifferenced N
+        steps[i].sub_(steps[i - 1])
     return out
+
+
+_HALF = torch.tensor(INITIAL_POTENTIAL)
+_MULTIPLIERS: dict[tuple[int, torch.dtype, torch.device], torch.Tensor] = {}
+
+
+def _step_multipliers(merged_steps: int, like: torch.Tensor) -> torch.Tensor:
+    """j = 1..T_c' as a (1, T_c', 1) tensor (cached per count, dtype and device)."""
+    key = (merged_steps, like.dtype, like.device)
+    if key not in _MULTIPLIERS:
+        j = torch.arange(1, merged_steps + 1, dtype=like.dtype, device=like.device)
+        _MULTIPLIERS[key] = j.view(1, -1, 1)
+    return _MULTIPLIERS[key]
 
 
 def lif_spike_tokens(

@@ -81,3 +81,20 @@ def test_fused_writer_equals_the_closed_form():
         if_spikes_into(out, x, z, v_th * L, tm, L)
         ref = if_spike_tokens(r, tm, L).permute(1, 0, 2).reshape(30, -1)
         assert (out != ref).sum() <= 1  # the fused arithmetic may round one exact boundary the other way
+
+
+def test_fused_writer_is_exact_for_small_ranges_and_constant_branches():
+    """x - lo first: with a range 1e-7 of |lo| (or 0, a constant branch) x a - lo a would cancel into garbage."""
+    from spikevla_cli.snn.spike_l.neuron import if_spikes_into
+
+    g = torch.Generator().manual_seed(3)
+    x = 37.1 + 1e-4 * torch.rand(20, 9, generator=g)  # range ~3e-6 of |lo|: x a - lo a gave counts down to -24
+    x[0] = 1.2345  # a constant token (or a one-channel branch): range 0 -> no spike at all
+    for tm, L in ((1, 8), (2, 8), (4, 2)):
+        r, v_th, z = token_code(x, L)
+        out = torch.empty(20, tm * 9)
+        if_spikes_into(out, x, z, v_th * L, tm, L)
+        assert out.min() >= 0 and out.max() <= L
+        assert torch.count_nonzero(out[0]) == 0
+        ref = if_spike_tokens(r, tm, L).permute(1, 0, 2).reshape(20, -1)
+        assert (out != ref).sum() == 0
