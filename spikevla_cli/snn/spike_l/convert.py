@@ -238,19 +238,23 @@ def _pop_modality(
     module: nn.Module, args: tuple[Any, ...], kwargs: dict[str, Any]
 ) -> tuple[tuple[Any, ...], dict[str, Any]]:
     mask = kwargs.pop("modality_mask", None)
-    module._spike_l_ctx = modality.use_modality(mask)
-    module._spike_l_ctx.__enter__()
+    ctx = modality.use_modality(mask)
+    ctx.__enter__()
+    module.__dict__["_spike_l_ctx"] = ctx  # plain attributes: nn.Module.__setattr__ costs per forward
     return args, kwargs
 
 
 def _end_modality(module: nn.Module, args: tuple[Any, ...], kwargs: dict[str, Any], output: Any) -> None:
-    ctx = getattr(module, "_spike_l_ctx", None)
+    ctx = module.__dict__.pop("_spike_l_ctx", None)
     if ctx is not None:
-        module._spike_l_ctx = None
         ctx.__exit__(None, None, None)
-    for m in module.modules():
-        if isinstance(m, SpikeLinear):
-            m.clear()
+    units = module.__dict__.get("_spike_l_units")
+    if units is None:  # found once: walking every module after each forward costs more than the clears
+        units = module.__dict__["_spike_l_units"] = [
+            m for m in module.modules() if isinstance(m, SpikeLinear)
+        ]
+    for m in units:
+        m.clear()
     return output
 
 

@@ -19,13 +19,11 @@ event). For power-of-two levels this is the one-SOP-per-graded-spike rule of Spi
 
 from __future__ import annotations
 
-from typing import NamedTuple
-
 import torch
 from torch import nn
 
 from spikevla_cli.snn.spike_l import modality
-from spikevla_cli.snn.spike_l.neuron import _EPS, if_counts_into, spike_tokens, token_code
+from spikevla_cli.snn.spike_l.plan import Plan, build_plan, encode
 
 CHUNK_ELEMENTS = (
     2**18
@@ -40,20 +38,6 @@ def level_histogram(s: torch.Tensor, levels: int) -> list[int]:
 def popcount(s: torch.Tensor, levels: int) -> int:
     """Total set bits of the integer-valued float tensor ``s`` with values in 0..levels."""
     return sum(count * v.bit_count() for v, count in enumerate(level_histogram(s, levels)))
-
-
-class _Split(NamedTuple):
-    """One modality's encoding plan: branches [(channel index, merged steps)] (rest, then salient); the stacked
-    weights (K', O): each branch's columns W_b^T once per merged step, then one rowsum(W_b) row per branch;
-    ``gather`` (branches * width,) the channels of every branch padded to ``width``; 1 / (L T_b) per branch;
-    ``columns`` the widths of the encoder output's parts: T_b k_b per branch, then one zero-point column each."""
-
-    branches: list[tuple[torch.Tensor, int]]
-    weights: torch.Tensor
-    gather: torch.Tensor
-    width: int
-    inv_steps: torch.Tensor
-    columns: list[int]
 
 
 class SpikeLinear(nn.Module):
@@ -88,7 +72,7 @@ class SpikeLinear(nn.Module):
         self.alpha, self.beta = float(alpha), float(beta)
         self.record = False
         self._levels = torch.tensor(float(self.merge_window))  # L as a 0-dim tensor: one op for L / range
-        self._split: dict[int, tuple] = {}  # per modality: branches and stacked weights (simulation cache)
+        self._cached_plan: Plan | None = None  # the shared column layout and weight stacks (simulation cache)
         self._cache: tuple | None = None
         self.reset_stats()
 
@@ -104,102 +88,34 @@ class SpikeLinear(nn.Module):
         """Zero the counters: tokens, spike slots, nonzero spikes, fine spikes, SOPs, dense MACs."""
         self.stats = dict.fromkeys(("tokens", "slots", "events", "fine_spikes", "sops", "extra_macs"), 0)
 
-    def _branches(self, m: int) -> _Split:
-        """Modality m's branches (rest, then salient), their stacked weights and the joint gather (cached)."""
-        if m not in self._split:
-            mask = self.salient[m]
-            branches, rows, sums = [], [], []
-            for idx, steps in (
-                (torch.nonzero(~mask).flatten(), 1),
-                (torch.nonzero(mask).flatten(), self.merged_steps),
-            ):
-                if idx.numel():
-                    w = self.weight.index_select(1, idx)
-                    branches.append((idx, steps))
-                    rows += [w.t()] * steps
-                    sums.append(w.float().sum(1, keepdim=True).t().to(w.dtype))
-            # every branch padded to the widest by repeating its own first channel: min and max are unchanged
-            width = max(idx.numel() for idx, _ in branches)
-            gather = torch.cat([torch.cat([idx, idx[:1].expand(width - idx.numel())]) for idx, _ in branches])
-            steps = torch.tensor([float(t) for _, t in branches], device=self.weight.device)
-            columns = [idx.numel() * t for idx, t in branches] + [len(branches)]
-            inv_steps = (1.0 / (steps * self.merge_window)).view(-1, 1)  # (branches, 1) against (n, branches, 1)
-            self._split[m] = _Split(
-                branches,
-                torch.cat(rows + sums, 0).contiguous(),
-                gather,
-                width,
-                inv_steps,
-                columns,
+    def _plan(self) -> Plan:
+        """The column layout shared by the modalities and their weight stacks (plan.py; built once, cached)."""
+        if self._cached_plan is None:
+            self.__dict__["_cached_plan"] = build_plan(
+                self.weight, self.salient, self.merged_steps, self.merge_window
             )
-        return self._split[m]
+        return self._cached_plan
 
-    def _run(self, x: torch.Tensor, m: int, y: torch.Tensor) -> None:
-        """x (n, C) tokens of modality m -> y (n, O) (written), bias included.
+    def _encode(self, xg: torch.Tensor, plan: Plan, runs: list[tuple[int, int, int]]) -> torch.Tensor:
+        """Spike-token rows of the gathered inputs ``xg`` (their modality runs ``runs``), counted if recording."""
 
-        One matmul evaluates all the terms of the module docstring: the spike tokens of every merged step meet
-        their copy of the branch's weight columns (so the steps accumulate in the output, as in the membrane),
-        and z_b meets rowsum(W_b). The factor V_th,b / T_b multiplies the spike tokens as they enter instead of
-        the accumulated output: the same numbers by linearity, one pass over k inputs instead of O outputs.
-        The operation counts charge it where an event-driven chip applies it (2 MACs per output and branch).
-        """
-        split = self._branches(m)
-        c = self.weight.shape[1]
-        n = x.numel() // c
-        x = x.reshape(n, c)  # a strided token range: one block copy (index_select on it is slow)
-        # all branches in one gather, (n, branches, widest): their statistics then cost one op for all
-        gathered = x.index_select(1, split.gather).float().view(n, len(split.branches), split.width)
-        out = (
-            y.view(n, self.out_features)
-            if y.is_contiguous()
-            else torch.empty(n, self.out_features, dtype=y.dtype, device=y.device)
-        )
-        wt = split.weights
-        rows = max(1, CHUNK_ELEMENTS // c)
-        if n <= rows and out.data_ptr() == y.data_ptr():  # one chunk, written in place (batch 1 and most calls)
-            inp = self._encode(gathered, split).to(wt.dtype)
-            if self.bias is None:
-                torch.mm(inp, wt, out=out)
-            else:
-                torch.addmm(self.bias, inp, wt, out=out)
-            return
-        for r0 in range(0, n, rows):  # row chunks keep the encoder's passes in cache
-            inp = self._encode(gathered[r0 : r0 + rows], split).to(wt.dtype)
-            if self.bias is None:
-                torch.mm(inp, wt, out=out[r0 : r0 + rows])
-            else:
-                torch.addmm(self.bias, inp, wt, out=out[r0 : r0 + rows])
-        if out.data_ptr() != y.data_ptr() or not y.is_contiguous():
-            y.copy_(out.view(y.shape))
+        def count(b: int, s: torch.Tensor) -> None:  # only the real channels of each row's modality
+            for r0, r1, m in runs:
+                k = plan.sizes[m][b]
+                if k:
+                    self._count(s[r0:r1].unflatten(1, (plan.steps[b], plan.widths[b]))[:, :, :k], r1 - r0)
 
-    def _encode(self, xg: torch.Tensor, split: _Split) -> torch.Tensor:
-        """Spike tokens of every branch (inputs ``xg`` (n, branches, widest), padded), scaled by V_th,b / T_b,
-        then the zero points: (n, K'). Per-token statistics of all branches are computed together; per-branch
-        views come from one split/unbind each (at batch 1 Python indexing costs as much as the arithmetic)."""
-        n = xg.shape[0]
-        inp = torch.empty(n, split.weights.shape[0], dtype=torch.float32, device=xg.device)
-        *dsts, zero_points = inp.split(split.columns, 1)
-        # (n, branches, 1) statistics: unbind(1) then gives each branch's (n, 1) column without more ops
-        lo = torch.amin(xg, 2, keepdim=True, out=zero_points.unsqueeze(2))  # the zero points, written in place
-        rng = xg.amax(2, keepdim=True).sub_(lo).clamp_min_(_EPS)  # torch.aminmax is several times slower on CPU
-        fused = self.alpha == 1.0 and self.beta == 1.0
-        if fused:
-            a = torch.div(self._levels, rng)  # L / range
-            gains, lows = a.unbind(1), lo.unbind(1)
-        scales = rng.mul_(split.inv_steps).unbind(1)  # V_th,b / T_b = range_b / (L T_b)
-        for b, (xb, dst, (idx, steps)) in enumerate(zip(xg.unbind(1), dsts, split.branches, strict=True)):
-            if idx.numel() < split.width:
-                xb = xb[:, : idx.numel()]
-            if fused:
-                if_counts_into(dst, xb, lows[b], gains[b], steps)
-            else:
-                r, _, _ = token_code(xb, self.merge_window)
-                s = spike_tokens(r, steps, self.merge_window, self.alpha, self.beta)
-                dst.copy_(s.permute(1, 0, 2).reshape(n, -1))
-            if self.record:
-                self._count(dst, n)
-            dst.mul_(scales[b])
-        return inp
+        return encode(xg, plan, self.merge_window, self._levels, self.alpha, self.beta,
+                      count if self.record else None)  # fmt: skip
+
+    def _matmul(self, inp: torch.Tensor, plan: Plan, m: int, out: torch.Tensor | None = None) -> torch.Tensor:
+        """inp (..., K') of modality m times its weight stack, plus the bias: (..., O); 2-D into ``out``."""
+        w = plan.stacks[m]
+        inp = inp.to(w.dtype)
+        if out is not None:  # rows of y: written in place, no temporary
+            return torch.mm(inp, w, out=out) if self.bias is None else torch.addmm(self.bias, inp, w, out=out)
+        y = torch.matmul(inp, w)
+        return y if self.bias is None else y.add_(self.bias)
 
     def _count(self, s: torch.Tensor, n: int) -> None:
         """Add the counts of spike tokens ``s`` (levels 0..L) of n tokens: one histogram gives all of them."""
@@ -211,33 +127,51 @@ class SpikeLinear(nn.Module):
         st["sops"] += sum(v.bit_count() * count for v, count in enumerate(hist)) * self.out_features
         st["extra_macs"] += 2 * n * self.out_features  # V_th/T_b scaling and z_b * rowsum per output
 
-    @torch.no_grad()  # inference only: Spike-L is a training-free conversion
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         if self._cache is not None and self._cache[0] is x and self._cache[1] == x._version:
             return self._cache[2]
+        if (
+            torch.is_grad_enabled()
+        ):  # inference only (a training-free conversion); checked, not decorated: cheaper
+            with torch.no_grad():
+                return self.forward(x)
+        c, plan = self.weight.shape[1], self._plan()
         lead = x.shape[:-1]
-        x2 = x.reshape(-1, self.in_features)
-        batch, tokens = (lead[0], x2.shape[0] // max(lead[0], 1)) if len(lead) >= 1 else (1, 1)
+        x2 = x.reshape(-1, c)
+        n = x2.shape[0]
+        batch, tokens = (lead[0], n // max(lead[0], 1)) if len(lead) >= 1 else (1, 1)
         if x.dim() == 3:
             ids, runs, per_seq = modality.layout(batch, tokens, x.device)
         else:
-            ids, runs, per_seq = None, [(0, x2.shape[0], modality.TEXT)], None
-        y = torch.empty(x2.shape[0], self.out_features, dtype=self.weight.dtype, device=x.device)
-        if len(runs) <= modality.NUM_MODALITIES:  # contiguous rows per modality: no gather/scatter
+            ids, runs, per_seq = None, [(0, n, modality.TEXT)], None
+        # every row gathers its modality's channels into the shared layout (contiguous runs: a slice each)
+        xg = torch.empty(n, plan.gather.shape[1], dtype=x2.dtype, device=x.device)
+        if len(runs) <= 2 * modality.NUM_MODALITIES:
             for a, b, m in runs:
-                self._run(x2[a:b], m, y[a:b])
-        elif per_seq is not None:  # every sequence has the same [visual, text] layout: token ranges as views
-            y3 = y.view(batch, tokens, -1)
-            for a, b, m in per_seq:
-                self._run(x[:, a:b], m, y3[:, a:b])
-        else:  # mixed layouts: gather each modality's rows once
-            for m in sorted({r[2] for r in runs}):
-                rows = torch.nonzero(ids == m).flatten()
-                part = torch.empty(rows.numel(), self.out_features, dtype=y.dtype, device=y.device)
-                self._run(x2.index_select(0, rows), m, part)
-                y.index_copy_(0, rows, part)
+                torch.index_select(x2[a:b], 1, plan.gathers[m], out=xg[a:b])
+        else:
+            torch.gather(x2, 1, plan.gather[ids], out=xg)
+        xg = xg.float().view(n, len(plan.steps), plan.width)
+        y = torch.empty(n, self.out_features, dtype=self.weight.dtype, device=x.device)
+        rows = max(1, CHUNK_ELEMENTS // c)
+        if n <= rows and (len(runs) <= modality.NUM_MODALITIES or per_seq is not None):
+            inp = self._encode(xg, plan, runs)
+            if len(runs) <= modality.NUM_MODALITIES:  # contiguous rows per modality (batch 1, text only)
+                for a, b, m in runs:
+                    self._matmul(inp[a:b], plan, m, out=y[a:b])
+            else:  # every sequence has the same [visual, text] layout: token ranges as views
+                y3, inp3 = y.view(batch, tokens, -1), inp.view(batch, tokens, -1)
+                for a, b, m in per_seq:
+                    y3[:, a:b] = self._matmul(inp3[:, a:b], plan, m)
+        else:  # long inputs in row chunks (the encoder's passes stay in cache), any layout
+            for r0 in range(0, n, rows):
+                r1 = min(n, r0 + rows)
+                part = [(max(a, r0) - r0, min(b, r1) - r0, m) for a, b, m in runs if a < r1 and b > r0]
+                inp = self._encode(xg[r0:r1], plan, part)
+                for a, b, m in part:
+                    self._matmul(inp[a:b], plan, m, out=y[r0 + a : r0 + b])
         if self.record:
-            self.stats["tokens"] += x2.shape[0]
+            self.stats["tokens"] += n
         y = y.to(x.dtype).view(*lead, self.out_features)
         self.__dict__["_cache"] = (x, x._version, y)  # plain attribute: nn.Module.__setattr__ is slow
         return y

@@ -94,7 +94,9 @@ def if_counts_into(
     if merged_steps == 1:
         return torch.addcmul(_HALF, diff, a, out=out).floor_()
     counts = out.unflatten(1, (merged_steps, x.shape[1]))  # (n, T_c', k) view of the output columns
-    torch.addcmul(_HALF, diff.mul_(a).unsqueeze(1), _step_multipliers(merged_steps, diff), out=counts).floor_()
+    torch.addcmul(
+        _HALF, diff.mul_(a).unsqueeze(1), _step_multipliers(merged_steps, diff), out=counts
+    ).floor_()
     steps = counts.unbind(1)
     for i in range(merged_steps - 1, 0, -1):  # from the last, so each step still subtracts an undifferenced N
         steps[i].sub_(steps[i - 1])

@@ -76,3 +76,62 @@ def test_recorded_counts_hand_checked():
     assert st["tokens"] == 1 and st["slots"] == 4 and st["events"] == 3 and st["fine_spikes"] == 7
     assert st["sops"] == (1 + 1 + 1) * 3  # popcount(1) + popcount(2) + popcount(4), fan-out 3
     assert st["extra_macs"] == 2 * 3
+
+
+def _reference(x, w, b, salient, ids, tm, L):
+    """Per token: its modality's branches decoded times their weight columns (the module docstring's y)."""
+    ys, slots, events = [], 0, 0
+    for xi, m in zip(x, ids, strict=True):
+        y = b.clone()
+        for idx, steps in (
+            (torch.nonzero(~salient[m]).flatten(), 1),
+            (torch.nonzero(salient[m]).flatten(), tm),
+        ):
+            if idx.numel():
+                r, v_th, z = token_code(xi[idx][None], L)
+                s = if_spike_tokens(r, steps, L)
+                y += (decode(s, v_th, z) @ w[:, idx].t())[0]
+                slots, events = slots + s.numel(), events + int(torch.count_nonzero(s))
+        ys.append(y)
+    return torch.stack(ys), slots, events
+
+
+def test_modalities_with_different_branch_sizes_share_one_padded_layout():
+    """Visual tokens with 7 salient channels, text with 3 (or none): padding changes neither outputs nor counts."""
+    c, o, tm, L = 16, 5, 2, 4
+    for text_salient in (3, 0):
+        salient = torch.zeros(2, c, dtype=torch.bool)
+        salient[modality.TEXT, :text_salient] = True
+        salient[modality.VISUAL, 4:11] = True
+        unit, w, b = _unit(c=c, o=o, salient=salient, tm=tm, L=L, seed=text_salient)
+        x = torch.randn(1, 10, c) * 2 + 1.0
+        mask = torch.zeros(1, 10, dtype=torch.bool)
+        mask[:, :4] = True
+        unit.record = True
+        with modality.use_modality(mask):
+            y = unit(x)[0]
+        ref, slots, events = _reference(x[0], w, b, salient, mask[0].long().tolist(), tm, L)
+        assert torch.allclose(y, ref, atol=1e-4)
+        assert unit.stats["slots"] == slots and unit.stats["events"] == events
+
+
+def test_mixed_layouts_and_row_chunks_give_the_same_rows(monkeypatch):
+    """Sequences with different visual/text layouts (per-row gather), and inputs split into row chunks."""
+    import spikevla_cli.snn.spike_l.linear as lin
+
+    c, tm, L = 16, 2, 4
+    salient = torch.zeros(2, c, dtype=torch.bool)
+    salient[modality.TEXT, :2] = True
+    salient[modality.VISUAL, 5:10] = True
+    unit, w, b = _unit(c=c, salient=salient, tm=tm, L=L)
+    x = torch.randn(3, 6, c)
+    mask = torch.zeros(3, 6, dtype=torch.bool)
+    mask[0, :2], mask[1, 1:5], mask[2, 3] = True, True, True
+    with modality.use_modality(mask):
+        y = unit(x)
+    ref, _, _ = _reference(x.reshape(-1, c), w, b, salient, mask.reshape(-1).long().tolist(), tm, L)
+    assert torch.allclose(y.reshape(-1, y.shape[-1]), ref, atol=1e-4)
+    monkeypatch.setattr(lin, "CHUNK_ELEMENTS", 4 * c)  # 4 rows per chunk, cutting through modality runs
+    unit.clear()
+    with modality.use_modality(mask):
+        assert torch.allclose(unit(x), y, atol=1e-5)

@@ -88,7 +88,9 @@ def test_fused_writer_is_exact_for_small_ranges_and_constant_branches():
     from spikevla_cli.snn.spike_l.neuron import if_spikes_into
 
     g = torch.Generator().manual_seed(3)
-    x = 37.1 + 1e-4 * torch.rand(20, 9, generator=g)  # range ~3e-6 of |lo|: x a - lo a gave counts down to -24
+    x = 37.1 + 1e-4 * torch.rand(
+        20, 9, generator=g
+    )  # range ~3e-6 of |lo|: x a - lo a gave counts down to -24
     x[0] = 1.2345  # a constant token (or a one-channel branch): range 0 -> no spike at all
     for tm, L in ((1, 8), (2, 8), (4, 2)):
         r, v_th, z = token_code(x, L)
