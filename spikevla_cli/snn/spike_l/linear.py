@@ -72,7 +72,7 @@ class SpikeLinear(nn.Module):
         self.alpha, self.beta = float(alpha), float(beta)
         self.record = False
         self._levels = torch.tensor(float(self.merge_window))  # L as a 0-dim tensor: one op for L / range
-        self._cached_plan: Plan | None = None  # the shared column layout and weight stacks (simulation cache)
+        self._plans: dict[int | None, Plan] = {}  # column layouts and weight stacks (simulation cache)
         self._cache: tuple | None = None
         self.reset_stats()
 
@@ -88,13 +88,14 @@ class SpikeLinear(nn.Module):
         """Zero the counters: tokens, spike slots, nonzero spikes, fine spikes, SOPs, dense MACs."""
         self.stats = dict.fromkeys(("tokens", "slots", "events", "fine_spikes", "sops", "extra_macs"), 0)
 
-    def _plan(self) -> Plan:
-        """The column layout shared by the modalities and their weight stacks (plan.py; built once, cached)."""
-        if self._cached_plan is None:
-            self.__dict__["_cached_plan"] = build_plan(
-                self.weight, self.salient, self.merged_steps, self.merge_window
-            )
-        return self._cached_plan
+    def _plan(self, m: int | None = None) -> Plan:
+        """Column layout and weight stacks (plan.py), built on first use: ``None`` the layout every modality
+        shares (rows of all modalities encoded at once, padded), ``m`` modality m's own (exact, no padding: for
+        blocks of one modality's rows, where the matmul rather than the op count dominates)."""
+        if m not in self._plans:
+            salient = self.salient if m is None else self.salient[m : m + 1]
+            self._plans[m] = build_plan(self.weight, salient, self.merged_steps, self.merge_window)
+        return self._plans[m]
 
     def _encode(self, xg: torch.Tensor, plan: Plan, runs: list[tuple[int, int, int]]) -> torch.Tensor:
         """Spike-token rows of the gathered inputs ``xg`` (their modality runs ``runs``), counted if recording."""
@@ -108,14 +109,11 @@ class SpikeLinear(nn.Module):
         return encode(xg, plan, self.merge_window, self._levels, self.alpha, self.beta,
                       count if self.record else None)  # fmt: skip
 
-    def _matmul(self, inp: torch.Tensor, plan: Plan, m: int, out: torch.Tensor | None = None) -> torch.Tensor:
-        """inp (..., K') of modality m times its weight stack, plus the bias: (..., O); 2-D into ``out``."""
+    def _matmul(self, inp: torch.Tensor, plan: Plan, m: int, out: torch.Tensor) -> torch.Tensor:
+        """Rows inp (n, K') of modality m times its weight stack, plus the bias, written into ``out`` (n, O)."""
         w = plan.stacks[m]
         inp = inp.to(w.dtype)
-        if out is not None:  # rows of y: written in place, no temporary
-            return torch.mm(inp, w, out=out) if self.bias is None else torch.addmm(self.bias, inp, w, out=out)
-        y = torch.matmul(inp, w)
-        return y if self.bias is None else y.add_(self.bias)
+        return torch.mm(inp, w, out=out) if self.bias is None else torch.addmm(self.bias, inp, w, out=out)
 
     def _count(self, s: torch.Tensor, n: int) -> None:
         """Add the counts of spike tokens ``s`` (levels 0..L) of n tokens: one histogram gives all of them."""
@@ -127,15 +125,42 @@ class SpikeLinear(nn.Module):
         st["sops"] += sum(v.bit_count() * count for v, count in enumerate(hist)) * self.out_features
         st["extra_macs"] += 2 * n * self.out_features  # V_th/T_b scaling and z_b * rowsum per output
 
+    def _gather(self, x2: torch.Tensor, plan: Plan, runs: list, ids: torch.Tensor | None) -> torch.Tensor:
+        """Rows (n, C) -> (n, branches, width): each row's modality channels in the shared layout."""
+        xg = torch.empty(x2.shape[0], plan.gather.shape[1], dtype=x2.dtype, device=x2.device)
+        if len(runs) <= 2 * modality.NUM_MODALITIES:  # contiguous runs: one index_select each
+            for a, b, m in runs:
+                torch.index_select(x2[a:b], 1, plan.gathers[m], out=xg[a:b])
+        else:  # mixed layouts: a per-row gather
+            torch.gather(x2, 1, plan.gather[ids], out=xg)
+        return xg.float().view(x2.shape[0], len(plan.steps), plan.width)
+
+    def _rows(self, xg: torch.Tensor, plan: Plan, runs: list, y: torch.Tensor) -> None:
+        """Encode the gathered rows and multiply each run by its modality's weights into y (n, O), in row
+        chunks of CHUNK_ELEMENTS inputs (the encoder's passes stay in cache)."""
+        n = xg.shape[0]
+        rows = max(1, CHUNK_ELEMENTS // self.weight.shape[1])
+        if n <= rows:  # one chunk (batch 1 and most calls): no run bookkeeping
+            inp = self._encode(xg, plan, runs)
+            for a, b, m in runs:
+                self._matmul(inp[a:b], plan, m, out=y[a:b])
+            return
+        for r0 in range(0, n, rows):
+            r1 = min(n, r0 + rows)
+            part = [(max(a, r0) - r0, min(b, r1) - r0, m) for a, b, m in runs if a < r1 and b > r0]
+            inp = self._encode(xg[r0:r1], plan, part)
+            for a, b, m in part:
+                self._matmul(inp[a:b], plan, m, out=y[r0 + a : r0 + b])
+
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         if self._cache is not None and self._cache[0] is x and self._cache[1] == x._version:
             return self._cache[2]
         if (
             torch.is_grad_enabled()
-        ):  # inference only (a training-free conversion); checked, not decorated: cheaper
+        ):  # inference only (a training-free conversion); a check is cheaper than a decorator
             with torch.no_grad():
                 return self.forward(x)
-        c, plan = self.weight.shape[1], self._plan()
+        c = self.weight.shape[1]
         lead = x.shape[:-1]
         x2 = x.reshape(-1, c)
         n = x2.shape[0]
@@ -144,32 +169,20 @@ class SpikeLinear(nn.Module):
             ids, runs, per_seq = modality.layout(batch, tokens, x.device)
         else:
             ids, runs, per_seq = None, [(0, n, modality.TEXT)], None
-        # every row gathers its modality's channels into the shared layout (contiguous runs: a slice each)
-        xg = torch.empty(n, plan.gather.shape[1], dtype=x2.dtype, device=x.device)
-        if len(runs) <= 2 * modality.NUM_MODALITIES:
-            for a, b, m in runs:
-                torch.index_select(x2[a:b], 1, plan.gathers[m], out=xg[a:b])
-        else:
-            torch.gather(x2, 1, plan.gather[ids], out=xg)
-        xg = xg.float().view(n, len(plan.steps), plan.width)
         y = torch.empty(n, self.out_features, dtype=self.weight.dtype, device=x.device)
-        rows = max(1, CHUNK_ELEMENTS // c)
-        if n <= rows and (len(runs) <= modality.NUM_MODALITIES or per_seq is not None):
-            inp = self._encode(xg, plan, runs)
-            if len(runs) <= modality.NUM_MODALITIES:  # contiguous rows per modality (batch 1, text only)
-                for a, b, m in runs:
-                    self._matmul(inp[a:b], plan, m, out=y[a:b])
-            else:  # every sequence has the same [visual, text] layout: token ranges as views
-                y3, inp3 = y.view(batch, tokens, -1), inp.view(batch, tokens, -1)
-                for a, b, m in per_seq:
-                    y3[:, a:b] = self._matmul(inp3[:, a:b], plan, m)
-        else:  # long inputs in row chunks (the encoder's passes stay in cache), any layout
-            for r0 in range(0, n, rows):
-                r1 = min(n, r0 + rows)
-                part = [(max(a, r0) - r0, min(b, r1) - r0, m) for a, b, m in runs if a < r1 and b > r0]
-                inp = self._encode(xg[r0:r1], plan, part)
-                for a, b, m in part:
-                    self._matmul(inp[a:b], plan, m, out=y[r0 + a : r0 + b])
+        if len(runs) > modality.NUM_MODALITIES and per_seq is not None:
+            # every sequence has the same [visual, text] layout: each token range over the batch is one block of
+            # one modality (a copy), encoded and multiplied on its own; enough rows to amortise the ops
+            x3, y3 = x2.view(batch, tokens, c), y.view(batch, tokens, -1)
+            for a, b, m in per_seq:
+                rows = x3[:, a:b].reshape(-1, c)
+                own, run = self._plan(m), [(0, rows.shape[0], 0)]  # modality m is entry 0 of its own plan
+                out = torch.empty(rows.shape[0], self.out_features, dtype=y.dtype, device=y.device)
+                self._rows(self._gather(rows, own, run, None), own, run, out)
+                y3[:, a:b] = out.view(batch, b - a, -1)
+        else:  # contiguous runs (batch 1, text only: every modality encoded at once) or mixed layouts
+            plan = self._plan()
+            self._rows(self._gather(x2, plan, runs, ids), plan, runs, y)
         if self.record:
             self.stats["tokens"] += n
         y = y.to(x.dtype).view(*lead, self.out_features)

@@ -125,12 +125,20 @@ def test_mixed_layouts_and_row_chunks_give_the_same_rows(monkeypatch):
     salient[modality.VISUAL, 5:10] = True
     unit, w, b = _unit(c=c, salient=salient, tm=tm, L=L)
     x = torch.randn(3, 6, c)
+    same = torch.zeros(3, 6, dtype=torch.bool)
+    same[:, :2] = True  # every sequence [visual, text]: token ranges, each modality on its own exact plan
     mask = torch.zeros(3, 6, dtype=torch.bool)
     mask[0, :2], mask[1, 1:5], mask[2, 3] = True, True, True
-    with modality.use_modality(mask):
-        y = unit(x)
-    ref, _, _ = _reference(x.reshape(-1, c), w, b, salient, mask.reshape(-1).long().tolist(), tm, L)
-    assert torch.allclose(y.reshape(-1, y.shape[-1]), ref, atol=1e-4)
+    for layout in (same, mask):
+        unit.clear()
+        unit.record = True
+        unit.reset_stats()
+        with modality.use_modality(layout):
+            y = unit(x)
+        ref, slots, _ = _reference(x.reshape(-1, c), w, b, salient, layout.reshape(-1).long().tolist(), tm, L)
+        assert torch.allclose(y.reshape(-1, y.shape[-1]), ref, atol=1e-4)
+        assert unit.stats["slots"] == slots
+    unit.record = False
     monkeypatch.setattr(lin, "CHUNK_ELEMENTS", 4 * c)  # 4 rows per chunk, cutting through modality runs
     unit.clear()
     with modality.use_modality(mask):
