@@ -91,7 +91,7 @@ def encode(
     *dsts, zero_points = inp.split(plan.columns, 1)
     # (n, branches, 1) statistics: unbind(1) then gives each branch's (n, 1) column without more ops
     lo = torch.amin(xg, 2, keepdim=True, out=zero_points.unsqueeze(2))  # the zero points, written in place
-    rng = xg.amax(2, keepdim=True).sub_(lo).clamp_min_(_EPS)  # torch.aminmax is several times slower on CPU
+    rng = xg.amax(2, keepdim=True).sub_(lo).clamp_min_(_EPS)  # torch.aminmax is up to 3x slower on CPU
     fused = alpha == 1.0 and beta == 1.0
     if fused:
         gains, lows = torch.div(levels, rng).unbind(1), lo.unbind(1)  # L / range, z
