@@ -37,7 +37,12 @@ def level_histogram(s: torch.Tensor, levels: int) -> list[int]:
 
 def popcount(s: torch.Tensor, levels: int) -> int:
     """Total set bits of the integer-valued float tensor ``s`` with values in 0..levels."""
-    return sum(count * v.bit_count() for v, count in enumerate(level_histogram(s, levels)))
+    return _set_bits(level_histogram(s, levels))
+
+
+def _set_bits(hist: list[int]) -> int:
+    """Total set bits of the levels counted by ``hist`` (hist[v] entries of level v)."""
+    return sum(count * v.bit_count() for v, count in enumerate(hist))
 
 
 class SpikeLinear(nn.Module):
@@ -122,7 +127,7 @@ class SpikeLinear(nn.Module):
         st["slots"] += s.numel()
         st["events"] += s.numel() - hist[0]
         st["fine_spikes"] += sum(v * count for v, count in enumerate(hist))
-        st["sops"] += sum(v.bit_count() * count for v, count in enumerate(hist)) * self.out_features
+        st["sops"] += _set_bits(hist) * self.out_features
         st["extra_macs"] += 2 * n * self.out_features  # V_th/T_b scaling and z_b * rowsum per output
 
     def _gather(self, x2: torch.Tensor, plan: Plan, runs: list, ids: torch.Tensor | None) -> torch.Tensor:
@@ -140,11 +145,6 @@ class SpikeLinear(nn.Module):
         chunks of CHUNK_ELEMENTS inputs (the encoder's passes stay in cache)."""
         n = xg.shape[0]
         rows = max(1, CHUNK_ELEMENTS // self.weight.shape[1])
-        if n <= rows:  # one chunk (batch 1 and most calls): no run bookkeeping
-            inp = self._encode(xg, plan, runs)
-            for a, b, m in runs:
-                self._matmul(inp[a:b], plan, m, out=y[a:b])
-            return
         for r0 in range(0, n, rows):
             r1 = min(n, r0 + rows)
             part = [(max(a, r0) - r0, min(b, r1) - r0, m) for a, b, m in runs if a < r1 and b > r0]

@@ -62,22 +62,6 @@ def if_spike_tokens(r: torch.Tensor, merged_steps: int, merge_window: int) -> to
     return counts[1:] - counts[:-1]
 
 
-def if_spikes_into(
-    out: torch.Tensor,
-    x: torch.Tensor,
-    lo: torch.Tensor,
-    rng: torch.Tensor,
-    merged_steps: int,
-    merge_window: int,
-) -> torch.Tensor:
-    """:func:`if_spike_tokens` of ``token_code(x)`` written into ``out`` (n, T_c' * k), step-major columns.
-
-    Args: x (n, k) branch inputs, lo/rng (n,) their per-token minimum and range.
-    """
-    a = rng.reciprocal().mul_(merge_window)  # L / range
-    return if_counts_into(out, x, lo[:, None], a[:, None], merged_steps)
-
-
 def if_counts_into(
     out: torch.Tensor, x: torch.Tensor, lo: torch.Tensor, a: torch.Tensor, merged_steps: int
 ) -> torch.Tensor:

@@ -72,20 +72,20 @@ def test_leak_loses_spikes_and_hyperpolarisation_reduces_them():
 
 
 def test_fused_writer_equals_the_closed_form():
-    from spikevla_cli.snn.spike_l.neuron import if_spikes_into
+    from spikevla_cli.snn.spike_l.neuron import if_counts_into
 
     x = torch.randn(30, 7, dtype=torch.float64)
     for tm, L in ((1, 8), (3, 4)):
         r, v_th, z = token_code(x, L)
         out = torch.empty(30, 2 + tm * 7, dtype=torch.float64)[:, 1 : 1 + tm * 7]  # a strided slice
-        if_spikes_into(out, x, z, v_th * L, tm, L)
+        if_counts_into(out, x, z[:, None], (1.0 / v_th)[:, None], tm)  # a = L / range = 1 / V_th
         ref = if_spike_tokens(r, tm, L).permute(1, 0, 2).reshape(30, -1)
         assert (out != ref).sum() <= 1  # the fused arithmetic may round one exact boundary the other way
 
 
 def test_fused_writer_is_exact_for_small_ranges_and_constant_branches():
     """x - lo first: with a range 1e-7 of |lo| (or 0, a constant branch) x a - lo a would cancel into garbage."""
-    from spikevla_cli.snn.spike_l.neuron import if_spikes_into
+    from spikevla_cli.snn.spike_l.neuron import if_counts_into
 
     g = torch.Generator().manual_seed(3)
     x = 37.1 + 1e-4 * torch.rand(
@@ -95,7 +95,7 @@ def test_fused_writer_is_exact_for_small_ranges_and_constant_branches():
     for tm, L in ((1, 8), (2, 8), (4, 2)):
         r, v_th, z = token_code(x, L)
         out = torch.empty(20, tm * 9)
-        if_spikes_into(out, x, z, v_th * L, tm, L)
+        if_counts_into(out, x, z[:, None], (1.0 / v_th)[:, None], tm)  # a = L / range = 1 / V_th
         assert out.min() >= 0 and out.max() <= L
         assert torch.count_nonzero(out[0]) == 0
         ref = if_spike_tokens(r, tm, L).permute(1, 0, 2).reshape(20, -1)
