@@ -13,6 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+MOVING = 0.1  # |command| above which the robot should move (feet_air_time, stand_still, the gait schedule)
+
 
 @dataclass
 class StepContext:
@@ -35,6 +37,10 @@ class StepContext:
     terminated: np.ndarray  # (N,) bool, fell this step (not a time-out)
     sigma: float  # tracking kernel width (m^2/s^2), 0.25 in every anchor
     air_time_target: float  # seconds
+    contact: np.ndarray | None = None  # (N, 4) bool, foot on the ground after the step
+    foot_clearance: np.ndarray | None = None  # (N, 4) foot height above the ground (m)
+    desired_contact: np.ndarray | None = None  # (N, 4) 0/1, the gait clock's schedule (envs/gait.py)
+    swing_height: float = 0.08  # target clearance of a swing foot (m)
 
 
 def tracking_lin_vel(c: StepContext) -> np.ndarray:
@@ -85,14 +91,24 @@ def dof_pos_limits(c: StepContext) -> np.ndarray:
 
 def feet_air_time(c: StepContext) -> np.ndarray:
     """Sum over touch-downs of (air_time - target), only while a non-zero command is given."""
-    moving = np.linalg.norm(c.cmd, axis=1) > 0.1
+    moving = np.linalg.norm(c.cmd, axis=1) > MOVING
     return np.sum((c.air_time - c.air_time_target) * c.first_contact, axis=1) * moving
 
 
 def stand_still(c: StepContext) -> np.ndarray:
     """Joint deviation from home while the command is (near) zero (penalised)."""
-    still = np.linalg.norm(c.cmd, axis=1) < 0.1
+    still = np.linalg.norm(c.cmd, axis=1) < MOVING
     return np.sum(np.abs(c.q - c.q_home), axis=1) * still
+
+
+def gait_contact(c: StepContext) -> np.ndarray:
+    """Share of the feet whose contact matches the gait clock's schedule (all feet down while standing)."""
+    return np.mean(c.contact == (c.desired_contact > 0.5), axis=1)
+
+
+def gait_clearance(c: StepContext) -> np.ndarray:
+    """Squared miss of the swing height, summed over the feet the schedule has in swing (penalised)."""
+    return np.sum((1.0 - c.desired_contact) * (c.foot_clearance - c.swing_height) ** 2, axis=1)
 
 
 def termination(c: StepContext) -> np.ndarray:
@@ -114,6 +130,8 @@ TERMS: dict[str, Callable[[StepContext], np.ndarray]] = {
         dof_pos_limits,
         feet_air_time,
         stand_still,
+        gait_contact,
+        gait_clearance,
         termination,
     )
 }

@@ -18,6 +18,7 @@ from tensordict import TensorDict
 
 from spikevla_cli.envs import go2_constants as C
 from spikevla_cli.envs import go2_rewards as R
+from spikevla_cli.envs.gait import GaitClock
 from spikevla_cli.envs.go2_base import (
     BatchedPhysics,
     actuator_index,
@@ -45,7 +46,8 @@ def quat_to_rot(q: np.ndarray) -> np.ndarray:
 
 
 class Go2VelocityEnv(VecEnv):
-    """Batched Go2 joystick task. Observation groups: ``actor`` (N, 48) noisy, ``critic`` (N, 57) clean."""
+    """Batched Go2 joystick task. Observation groups: ``actor`` (N, 48) noisy, ``critic`` (N, 57) clean; with the
+    gait clock (``env.gait.enabled``) both get the phase's (sin, cos) after the first 48: (N, 50) and (N, 59)."""
 
     def __init__(
         self, cfg: Mapping[str, Any], num_envs: int | None = None, seed: int = 0, device: str = "cpu"
@@ -85,6 +87,12 @@ class Go2VelocityEnv(VecEnv):
                 f"env.rewards.scales: unknown terms {sorted(unknown)}; known {sorted(R.TERMS)}"
             )
         n = self.num_envs
+        self.gait = GaitClock(cfg.get("gait") or {}, n, self.dt)
+        gait_terms = sorted(set(self.scales) & {"gait_contact", "gait_clearance"})
+        if gait_terms and not self.gait.enabled:
+            raise SpikevlaError(
+                f"env.rewards.scales.{gait_terms[0]}: needs the gait clock (env.gait.enabled=true)"
+            )
         self.episode_length_buf = torch.zeros(n, dtype=torch.long)
         self.cmd = np.zeros((n, 3))
         self.cmd_timer = np.zeros(n)
@@ -141,6 +149,7 @@ class Go2VelocityEnv(VecEnv):
         self.last_action[ids] = 0.0
         self.air_time[ids] = 0.0
         self.last_contact[ids] = False
+        self.gait.reset(ids, self.rng)
         self.episode_length_buf[torch.as_tensor(ids)] = 0
         for v in self.ep_sums.values():
             v[ids] = 0.0
@@ -177,7 +186,9 @@ class Go2VelocityEnv(VecEnv):
             for key in ("linvel", "gyro", "gravity", "joint_pos", "joint_vel"):
                 sl = C.OBS_SLICES[key]
                 noisy[:, sl] += self.rng.uniform(-1, 1, size=noisy[:, sl].shape) * float(nz[key])
-        critic = np.concatenate([clean, k["contact"], k["height"][:, None], k["foot_z"]], axis=1)
+        clock = self.gait.features()
+        noisy = np.concatenate([noisy, clock], axis=1)
+        critic = np.concatenate([clean, clock, k["contact"], k["height"][:, None], k["foot_z"]], axis=1)
         return TensorDict(
             {
                 "actor": torch.as_tensor(noisy, dtype=torch.float32),
@@ -212,6 +223,7 @@ class Go2VelocityEnv(VecEnv):
             self.physics.state[bad] = 0.0
             self._reset_envs(np.flatnonzero(bad))
         k = self._kinematics()
+        self.gait.advance()  # the phase of the state just reached (rewards and the next observation)
         self.episode_length_buf += 1
         t = self.cfg["termination"]
         fell = (k["gravity"][:, 2] > -float(t["min_up_z"])) | (k["height"] < float(t["min_base_height"]))
@@ -234,6 +246,8 @@ class Go2VelocityEnv(VecEnv):
             q_home=self.q_home, q_lo=self.q_lo, q_hi=self.q_hi, torque=torque, action=self.action,
             last_action=self.last_action, first_contact=first_contact, air_time=air_at_touch, terminated=fell,
             sigma=float(rc["tracking_sigma"]), air_time_target=float(rc["air_time_target"]),
+            contact=contact, foot_clearance=k["foot_z"] - C.FOOT_RADIUS, swing_height=self.gait.swing_height,
+            desired_contact=self.gait.desired_contact(np.linalg.norm(self.cmd, axis=1) > R.MOVING),
         )  # fmt: skip
         reward = np.zeros(self.num_envs)
         for name, scale in self.scales.items():

@@ -78,6 +78,14 @@ class Termination(Section):
     min_base_height: NonNegFloat = None
 
 
+class Gait(Section):
+    enabled: Bool = None
+    frequency_hz: PosFloat = None
+    offsets: list[Prob] = None
+    duty: Fraction = None
+    swing_height: NonNegFloat = None
+
+
 class Rewards(Section):
     tracking_sigma: PosFloat = None
     air_time_target: NonNegFloat = None
@@ -104,6 +112,7 @@ class Env(Section):
     domain_rand: DomainRand = None
     reset: Reset = None
     termination: Termination = None
+    gait: Gait = None  # absent in checkpoints from before the gait clock: off
     rewards: Rewards = None
 
 

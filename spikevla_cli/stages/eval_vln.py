@@ -80,17 +80,19 @@ def legged_controller(legged: DictConfig) -> Controller:
     from tensordict import TensorDict
 
     from spikevla_cli.envs import go2_constants as C
+    from spikevla_cli.envs.gait import clock_dim
     from spikevla_cli.models.policy_io import build_actor, load_checkpoint
 
     state = load_checkpoint(str(path))
+    extra = clock_dim(state["infos"]["spikevla"]["env"])  # the gait clock's (sin, cos), when trained with it
 
     class _Shapes:  # what build_actor reads from an env: observation shapes and the action count
         num_actions = C.NUM_JOINTS
 
         @staticmethod
         def get_observations():
-            return TensorDict({"actor": torch.zeros(1, C.ACTOR_OBS_DIM),
-                               "critic": torch.zeros(1, C.CRITIC_OBS_DIM)}, batch_size=[1])  # fmt: skip
+            return TensorDict({"actor": torch.zeros(1, C.ACTOR_OBS_DIM + extra),
+                               "critic": torch.zeros(1, C.CRITIC_OBS_DIM + extra)}, batch_size=[1])  # fmt: skip
 
     actor = build_actor(state, _Shapes(), f"backend.legged.checkpoint={ckpt}")
     return SpikeAController(actor, state["infos"]["spikevla"])

@@ -110,6 +110,26 @@ def test_spike_a_checkpoint_drives_the_go2(tmp_path: Path, open_house: Path) -> 
     assert stats["controller"] == "spike_a" and stats["sim_time_s"] > 0.5
 
 
+def test_a_gait_clock_checkpoint_gets_its_phase_in_the_observation(tmp_path: Path) -> None:
+    """A policy trained with env.gait.enabled sees (sin, cos) of a phase that the controller advances per call."""
+    tiny = ["train.iterations=1", "train.num_steps_per_env=4", "env.num_envs=2", "env.nthread=1",
+            "policy.actor_dims=[16,16]", "policy.critic_dims=[16]", "env.gait.enabled=true"]  # fmt: skip
+    assert run_cli(["train-policy", "policy=spike_a", *tiny, f"tracking.uri=sqlite:///{tmp_path / 'm.db'}",
+                    f"hydra.run.dir={tmp_path / 'run'}"]) == 0  # fmt: skip
+    ctrl = make_controller("spike_a", tmp_path / "run" / "checkpoints" / "last.pt")
+    seen = []
+    actor = ctrl.actor
+    ctrl.actor = lambda td: (seen.append(td["actor"].clone()), actor(td))[1]
+    s = RobotState(np.zeros(3), np.zeros(3), np.array([0, 0, -1.0]), np.zeros(12), np.zeros(12), 0.0)
+    for _ in range(3):
+        ctrl(s, np.array([0.5, 0.0, 0.0]))
+    ctrl.reset()
+    ctrl(s, np.array([0.5, 0.0, 0.0]))
+    a = 2 * np.pi * np.array([0.0, 0.04, 0.08, 0.0])  # 2 Hz x 0.02 s per control step; reset restarts at 0
+    assert seen[0].shape == (1, 50)
+    assert np.array([x[0, 48:].tolist() for x in seen]) == pytest.approx(np.stack([np.sin(a), np.cos(a)], 1))
+
+
 def test_leg_ik_inverts_the_two_link_forward_kinematics() -> None:
     from spikevla_cli.vln.embedded.locomotion import LINK
 

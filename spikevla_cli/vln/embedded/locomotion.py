@@ -18,6 +18,8 @@ from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
+from spikevla_cli.envs.gait import GaitClock
+
 if TYPE_CHECKING:
     from torch import nn
 
@@ -78,22 +80,27 @@ class SpikeAController:
         self.scale, self.clip = float(env["action_scale"]), float(env["action_clip"])
         self.name = str(meta["policy"]["name"])
         self._td, self._torch, self.actor = TensorDict, torch, actor
-        self._critic_pad = torch.zeros(1, C.CRITIC_OBS_DIM)
+        # a policy trained with the gait clock sees its phase too, starting at 0 with every reset
+        self.gait = GaitClock(env.get("gait") or {}, 1, self.timestep * self.substeps)
+        self._critic_pad = torch.zeros(1, C.CRITIC_OBS_DIM + self.gait.features().shape[1])
         self.reset()
 
     def reset(self) -> None:
         self.last = np.zeros(12)
+        self.gait.reset(np.arange(1))
 
     def __call__(self, state: RobotState, cmd: np.ndarray) -> np.ndarray:
         obs = np.concatenate(
-            [state.lin_vel, state.ang_vel, state.gravity, state.q - HOME, state.qd, self.last, cmd]
-        )
+            [state.lin_vel, state.ang_vel, state.gravity, state.q - HOME, state.qd, self.last, cmd,
+             self.gait.features()[0]]
+        )  # fmt: skip
         td = self._td({"actor": self._torch.as_tensor(obs[None], dtype=self._torch.float32),
                        "critic": self._critic_pad}, batch_size=[1])  # fmt: skip
         with self._torch.no_grad():
             a = self.actor(td)[0].numpy().astype(np.float64)
         a = np.clip(np.nan_to_num(a), -self.clip, self.clip)
         self.last = a
+        self.gait.advance()  # one call = one control step
         return HOME + self.scale * a
 
 
