@@ -45,8 +45,9 @@ reset:
 termination:
   min_up_z: 0.5          # fall when the base z-axis tilts more than 60 deg (mjlab bad_orientation 70 deg)
   min_base_height: 0.12  # or when the base drops below 12 cm (body on the floor)
-gait:                    # gait clock (envs/gait.py); off = the paper's 48-d actor observation and reward
-  enabled: false         # on: (sin, cos) of a per-env phase appended to the actor (and critic) observation
+gait:                    # gait clock (envs/gait.py); not in the paper: env.gait.enabled=false = its 48-d observation
+  enabled: true          # (sin, cos) of a per-env phase appended to the actor (and critic) observation; without
+                         # it PPO alone never found a gait for Spike-A in 60 min here (docs/policy.md)
   frequency_hz: 2.0      # gait cycles per second (Walk These Ways trains Go1 gaits at 2-4 Hz)
   offsets: [0.0, 0.5, 0.5, 0.0]   # FL, FR, RL, RR phase offsets: a trot (diagonal pairs in phase)
   duty: 0.5              # share of the cycle a foot is in stance
@@ -68,6 +69,6 @@ rewards:
     dof_pos_limits: -1.0
     feet_air_time: 0.25     # Isaac Lab Go2 flat: 0.25
     stand_still: -1.0
-    gait_contact: 0.0       # + share of feet matching the gait clock's schedule (needs env.gait.enabled)
-    gait_clearance: 0.0     # - squared swing-height miss of the scheduled swing feet (Walk These Ways: -30)
+    gait_contact: 1.0       # + share of feet matching the gait clock's schedule (dropped without env.gait.enabled)
+    gait_clearance: -30.0   # - squared swing-height miss of the scheduled swing feet (Walk These Ways: -30)
     termination: -1.0

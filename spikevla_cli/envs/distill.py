@@ -16,6 +16,7 @@ import numpy as np
 import torch
 
 from spikevla_cli.envs.go2_velocity import Go2VelocityEnv
+from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.models.policy_io import build_actor
 
 log = logging.getLogger(__name__)
@@ -23,6 +24,14 @@ log = logging.getLogger(__name__)
 
 def load_teacher(ckpt: dict, env: Go2VelocityEnv, path: str) -> torch.nn.Module:
     """Build the checkpoint's actor for ``env`` (obs layout must match) and load its weights."""
+    from spikevla_cli.envs.gait import clock_dim
+
+    meta = ((ckpt.get("infos") or {}).get("spikevla") or {}) if isinstance(ckpt, dict) else {}
+    if isinstance(meta.get("env"), dict) and bool(clock_dim(meta["env"])) != env.gait.enabled:
+        want = "true" if clock_dim(meta["env"]) else "false"
+        raise SpikevlaError(
+            f"train.teacher={path}: the teacher was trained with env.gait.enabled={want}; set the same here"
+        )
     return build_actor(ckpt, env, f"train.teacher={path}")
 
 

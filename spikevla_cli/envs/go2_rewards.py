@@ -116,6 +116,7 @@ def termination(c: StepContext) -> np.ndarray:
     return c.terminated.astype(np.float64)
 
 
+GAIT_TERMS = ("gait_contact", "gait_clearance")  # need the gait clock; dropped when env.gait.enabled is false
 TERMS: dict[str, Callable[[StepContext], np.ndarray]] = {
     f.__name__: f
     for f in (

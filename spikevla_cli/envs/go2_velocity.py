@@ -88,11 +88,10 @@ class Go2VelocityEnv(VecEnv):
             )
         n = self.num_envs
         self.gait = GaitClock(cfg.get("gait") or {}, n, self.dt)
-        gait_terms = sorted(set(self.scales) & {"gait_contact", "gait_clearance"})
-        if gait_terms and not self.gait.enabled:
-            raise SpikevlaError(
-                f"env.rewards.scales.{gait_terms[0]}: needs the gait clock (env.gait.enabled=true)"
-            )
+        if (
+            not self.gait.enabled
+        ):  # the schedule's terms need the clock: env.gait.enabled=false alone = the paper
+            self.scales = {k: v for k, v in self.scales.items() if k not in R.GAIT_TERMS}
         self.episode_length_buf = torch.zeros(n, dtype=torch.long)
         self.cmd = np.zeros((n, 3))
         self.cmd_timer = np.zeros(n)

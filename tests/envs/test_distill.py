@@ -21,7 +21,7 @@ def test_student_learns_teacher_actions() -> None:
     env = Go2VelocityEnv(yaml.safe_load(CONF.read_text()), num_envs=8, seed=0)
     obs, groups = env.get_observations(), {"actor": ["actor"], "critic": ["critic"]}
     teacher = MLPModel(obs, groups, "actor", 12, [16], "elu", True, {**DIST, "init_std": 0.3}).eval()
-    teacher.obs_normalizer.update(torch.randn(64, 48) * 2 + 1)
+    teacher.obs_normalizer.update(torch.randn(64, obs["actor"].shape[1]) * 2 + 1)
     student = SpikeAModel(obs, groups, "actor", 12, [32, 32], True, DIST, timesteps=3, pop_dim=5)
     probe = env.get_observations()
 

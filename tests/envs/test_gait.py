@@ -66,11 +66,14 @@ def test_env_appends_the_phase_and_keeps_the_paper_layout_first() -> None:
     env.close()
 
 
-def test_gait_rewards_need_the_clock() -> None:
+def test_clock_off_is_the_paper_env_whatever_the_gait_scales() -> None:
     cfg = env_cfg()
-    cfg["rewards"]["scales"]["gait_contact"] = 1.0
-    with pytest.raises(SpikevlaError, match="env.rewards.scales.gait_contact.*env.gait.enabled=true"):
-        Go2VelocityEnv(cfg, num_envs=1, seed=0)
+    cfg["gait"] = dict(cfg["gait"], enabled=False)
+    cfg["rewards"]["scales"].update(gait_contact=1.0, gait_clearance=-30.0)
+    env = Go2VelocityEnv(cfg, num_envs=1, seed=0)
+    assert env.get_observations()["actor"].shape == (1, C.ACTOR_OBS_DIM)
+    assert not set(env.scales) & set(R.GAIT_TERMS) and "tracking_lin_vel" in env.scales
+    env.close()
 
 
 def test_gait_reward_terms_on_a_hand_counted_step() -> None:

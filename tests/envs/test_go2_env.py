@@ -11,6 +11,7 @@ import torch
 import yaml
 
 from spikevla_cli.envs import go2_constants as C
+from spikevla_cli.envs.gait import clock_dim
 from spikevla_cli.envs.go2_base import BatchedPhysics, actuator_index, build_go2_model, load_go2_spec
 from spikevla_cli.envs.go2_velocity import Go2VelocityEnv
 from spikevla_cli.errors import SpikevlaError
@@ -27,7 +28,9 @@ def env_cfg(name: str = "go2_flat") -> dict:
 def test_create_reset_step_shapes_no_nan(name: str) -> None:
     env = Go2VelocityEnv(env_cfg(name), num_envs=4, seed=0)
     obs = env.get_observations()
-    assert obs["actor"].shape == (4, C.ACTOR_OBS_DIM) and obs["critic"].shape == (4, C.CRITIC_OBS_DIM)
+    extra = clock_dim(env_cfg(name))  # the gait clock's (sin, cos)
+    assert obs["actor"].shape == (4, C.ACTOR_OBS_DIM + extra)
+    assert obs["critic"].shape == (4, C.CRITIC_OBS_DIM + extra)
     assert env.max_episode_length == 1000 and env.dt == pytest.approx(0.02)
     for _ in range(20):
         obs, rew, done, extras = env.step(torch.rand(4, 12) * 2 - 1)
