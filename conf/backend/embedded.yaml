@@ -6,7 +6,7 @@ shortest_path_sensor: true     # privileged oracle action observation (what agen
 stop_radius: 0.5               # m, the oracle sensor says STOP within this geodesic distance (VLN-CE SHORTEST_PATH_SENSOR.GOAL_RADIUS)
 legged:                        # backend.mode=legged: NaVILA-Bench's action -> velocity mapping
   controller: auto             # auto: the Spike-A checkpoint if the file exists, else scripted | spike_a | scripted
-  checkpoint: data/checkpoints/spike_a_go2_flat.pt
+  checkpoint: data/checkpoints/spike_a_dagger_go2_flat.pt   # the best Spike-A (tracking, data/checkpoints/README.md)
   forward_speed: 0.5           # m/s, NaVILA-Bench get_vel_command
   turn_rate: 0.5235987755982988   # rad/s = pi/6, NaVILA-Bench
   settle_steps: 25             # zero-command 50 Hz control steps before each episode (NaVILA-Bench warms up 100)

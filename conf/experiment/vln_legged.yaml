@@ -3,6 +3,6 @@
 backend:
   mode: legged
   legged:
-    controller: auto     # the shipped Spike-A checkpoint when data/checkpoints/spike_a_go2_flat.pt exists
+    controller: auto     # the shipped Spike-A checkpoint when data/checkpoints/spike_a_dagger_go2_flat.pt exists
 eval:
   video_episodes: 1

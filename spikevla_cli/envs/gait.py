@@ -1,6 +1,7 @@
 """Gait clock: a per-env phase that the actor observes and that sets a desired foot-contact schedule.
 
-Outside the paper's 48-d observation and reward, so off by default (``env.gait.enabled=false``). With it on,
+Outside the paper's 48-d observation and reward (``env.gait.enabled=false`` restores those); on by default for
+``go2_flat`` because without it PPO alone never found a gait for Spike-A on this project's budget. With it on,
 the actor sees ``(sin 2 pi phi, cos 2 pi phi)`` appended to its observation, and two reward terms can shape the
 gait to the schedule (``env.rewards.scales.gait_contact`` / ``gait_clearance``). The idea is the periodic
 reward composition of Siekmann et al. (2021) and the contact schedule of Margolis & Agrawal's "Walk These Ways"

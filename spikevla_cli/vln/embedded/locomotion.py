@@ -5,7 +5,8 @@ the PD gains / timing the controller was designed or trained for, which the legg
 joint servos. Two implementations:
 
 * :class:`SpikeAController`: a ``train-policy`` actor (Spike-A or ANN) built by the ``eval_vln`` stage from its
-  checkpoint, fed the same 48-d observation its env used (:mod:`spikevla_cli.envs.go2_constants`), noise-free.
+  checkpoint, fed the observation its env used (48-d, :mod:`spikevla_cli.envs.go2_constants`, plus the gait
+  clock's phase when it was trained with one), noise-free.
 * :class:`TrotController`: a scripted trot (open-loop foot trajectories + leg inverse kinematics), the fallback
   while no trained checkpoint is available. Yaw comes from rotating the stance feet about the body centre.
 """
@@ -59,7 +60,8 @@ class SpikeAController:
     """A trained Go2 velocity policy; ``name`` is "spike_a" or "ann" from the checkpoint's metadata.
 
     The stage loads the checkpoint and builds the actor (``models.policy_io``); this class only feeds it the
-    48-d observation of its training env and applies its action scale, so ``vln/`` never imports a model.
+    observation of its training env (48-d, + the gait phase) and applies its action scale, so ``vln/`` never
+    imports a model.
 
     Args:
         actor: ``actor(TensorDict{"actor": (1, 48), "critic": (1, C)}) -> (1, 12)`` joint-offset actions.
