@@ -10,6 +10,7 @@ import torch
 import yaml
 from mlflow.tracking import MlflowClient
 
+from spikevla_cli.envs.gait import clock_dim
 from tests.conftest import run_cli
 
 REPO = Path(__file__).resolve().parents[2]
@@ -93,20 +94,22 @@ def test_actor_energy_counts_operations_and_prices_them_by_the_preset(
         p: yaml.safe_load((REPO / "conf" / "energy" / f"{p}.yaml").read_text())
         for p in ("paper", "int8_45nm")
     }
+    meta = torch.load(tiny_checkpoints["spike_a"], weights_only=True)["infos"]["spikevla"]
+    d = 48 + clock_dim(meta["env"])  # observation dims: the paper's 48 + the gait clock's (sin, cos) when on
     ann = got["ann", "paper"]
-    assert ann["energy/macs"] == 48 * 16 + 16 * 16 + 16 * 12 and ann["energy/acs"] == 0  # 48->16->16->12 MLP
+    assert ann["energy/macs"] == d * 16 + 16 * 16 + 16 * 12 and ann["energy/acs"] == 0  # d->16->16->12 MLP
     assert ann["energy_uj"] == pytest.approx(ann["energy/macs"] * price["paper"]["e_mac_pj"] * 1e-6, rel=1e-9)
     a, b = got["spike_a", "paper"], got["spike_a", "int8_45nm"]
     assert (a["energy/macs"], a["energy/acs"]) == (b["energy/macs"], b["energy/acs"])  # counts ignore prices
-    # binary spikes: at most one AC per synapse and step after the dense encoder (T=3, 240->16->16->120, then the
+    # binary spikes: at most one AC per synapse and step after the dense encoder (T=3, 5d->16->16->120, then the
     # grouped decoder 120->12 with one AC per output spike)
-    # dense MACs: 240 receptive fields + 240 lambda scalings (lam=auto != 1) + the membrane readout's 12*10
-    assert (a["energy/encoder_macs"], a["energy/readout_macs"]) == (2 * 48 * 5, 12 * 10)
-    assert a["energy/macs"] == 2 * 48 * 5 + 12 * 10
+    # dense MACs: 5d receptive fields + 5d lambda scalings (lam=auto != 1) + the membrane readout's 12*10
+    assert (a["energy/encoder_macs"], a["energy/readout_macs"]) == (2 * d * 5, 12 * 10)
+    assert a["energy/macs"] == 2 * d * 5 + 12 * 10
     # ACs: encoder accumulates (T*240) + resets (<= one per step and neuron), SOPs (<= fan-out of every input
     # neuron at every step) + a bias add per output and step, the readout's time mean and bias adds
-    sops = 3 * (240 * 16 + 16 * 16 + 16 * 120)
-    assert 0 < a["energy/acs"] <= 3 * 240 * 2 + sops + 3 * (16 + 16 + 120) + 2 * 120 + 12
+    sops = 3 * (5 * d * 16 + 16 * 16 + 16 * 120)
+    assert 0 < a["energy/acs"] <= 3 * 5 * d * 2 + sops + 3 * (16 + 16 + 120) + 2 * 120 + 12
     for m, p in [(a, "paper"), (b, "int8_45nm")]:
         expect = (m["energy/macs"] * price[p]["e_mac_pj"] + m["energy/acs"] * price[p]["e_ac_pj"]) * 1e-6
         assert m["energy_uj"] == pytest.approx(expect, rel=1e-9)

@@ -163,7 +163,8 @@ def test_a_robot_that_cannot_move_ends_the_episode_as_stuck(open_house: Path) ->
 
 
 def test_spike_a_observation_matches_the_policy_env(open_house: Path) -> None:
-    """The 48-d observation built in the house equals the training env's (noise off) for the same state."""
+    """The 48-d observation built in the house equals the training env's (noise off) for the same state; the gait
+    clock's two dims after them are tested in test_a_gait_clock_checkpoint_gets_its_phase_in_the_observation."""
     import torch
 
     from spikevla_cli.envs.go2_velocity import Go2VelocityEnv
@@ -180,7 +181,7 @@ def test_spike_a_observation_matches_the_policy_env(open_house: Path) -> None:
     rng = np.random.default_rng(0)
     for _ in range(5):
         env.step(torch.as_tensor(rng.uniform(-0.3, 0.3, (1, 12)), dtype=torch.float32))
-    theirs = env.get_observations()["actor"][0].numpy()
+    theirs = env.get_observations()["actor"][0, :48].numpy()
     sim = _sim(open_house, controller="scripted")
     sim.reset(_ep())
     sim.data.qpos[:] = env.physics.qpos[0]
