@@ -26,9 +26,9 @@ def load_teacher(ckpt: dict, env: Go2VelocityEnv, path: str) -> torch.nn.Module:
     """Build the checkpoint's actor for ``env`` (obs layout must match) and load its weights."""
     from spikevla_cli.envs.gait import clock_dim
 
-    meta = ((ckpt.get("infos") or {}).get("spikevla") or {}) if isinstance(ckpt, dict) else {}
-    if isinstance(meta.get("env"), dict) and bool(clock_dim(meta["env"])) != env.gait.enabled:
-        want = "true" if clock_dim(meta["env"]) else "false"
+    teacher_clock = bool(clock_dim(ckpt["infos"]["spikevla"]["env"]))  # load_checkpoint checked the metadata
+    if teacher_clock != env.gait.enabled:
+        want = "true" if teacher_clock else "false"
         raise SpikevlaError(
             f"train.teacher={path}: the teacher was trained with env.gait.enabled={want}; set the same here"
         )

@@ -26,26 +26,32 @@ class GaitClock:
     """Phases of ``n`` envs in [0, 1), advanced by ``frequency_hz * dt`` per control step."""
 
     def __init__(self, cfg: Mapping[str, Any], n: int, dt: float):
+        # the numbers live in conf/env/<env>.yaml; a checkpoint from before the clock has no `gait`: off
         self.enabled = bool(cfg.get("enabled", False))
-        self.freq = float(cfg.get("frequency_hz", 2.0))
-        self.offsets = np.asarray(cfg.get("offsets", (0.0, 0.5, 0.5, 0.0)), dtype=np.float64)
-        self.duty = float(cfg.get("duty", 0.5))
-        self.swing_height = float(cfg.get("swing_height", 0.08))
+        self.dt = float(dt)
+        self.phase = np.zeros(int(n))
+        if not self.enabled:
+            return
+        self.freq = float(cfg["frequency_hz"])
+        self.offsets = np.asarray(cfg["offsets"], dtype=np.float64)
+        self.duty = float(cfg["duty"])
+        self.swing_height = float(cfg["swing_height"])
         if self.offsets.shape != (4,):
             raise SpikevlaError(f"env.gait.offsets={list(self.offsets)}: needs one phase offset per foot (4)")
         if not 0.0 < self.duty < 1.0:
             raise SpikevlaError(f"env.gait.duty={self.duty}: must be in (0, 1)")
         if self.freq <= 0:
             raise SpikevlaError(f"env.gait.frequency_hz={self.freq}: must be > 0")
-        self.dt = float(dt)
-        self.phase = np.zeros(int(n))
 
     def reset(self, ids: np.ndarray, rng: np.random.Generator | None = None) -> None:
-        """Random phases for training envs (``rng``), phase 0 otherwise (a deterministic controller)."""
-        self.phase[ids] = rng.random(len(ids)) if rng is not None else 0.0
+        """Random phases for training envs (``rng``), phase 0 otherwise (a deterministic controller). Off, it
+        draws nothing, so the env's random stream stays that of the env without a clock."""
+        if self.enabled:
+            self.phase[ids] = rng.random(len(ids)) if rng is not None else 0.0
 
     def advance(self) -> None:
-        self.phase = (self.phase + self.freq * self.dt) % 1.0
+        if self.enabled:
+            self.phase = (self.phase + self.freq * self.dt) % 1.0
 
     def features(self) -> np.ndarray:
         """(n, 2) observation of the phase; empty (n, 0) when the clock is off."""

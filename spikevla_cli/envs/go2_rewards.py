@@ -40,7 +40,7 @@ class StepContext:
     contact: np.ndarray | None = None  # (N, 4) bool, foot on the ground after the step
     foot_clearance: np.ndarray | None = None  # (N, 4) foot height above the ground (m)
     desired_contact: np.ndarray | None = None  # (N, 4) 0/1, the gait clock's schedule (envs/gait.py)
-    swing_height: float = 0.08  # target clearance of a swing foot (m)
+    swing_height: float | None = None  # target clearance of a swing foot (m), env.gait.swing_height
 
 
 def tracking_lin_vel(c: StepContext) -> np.ndarray:

@@ -245,9 +245,11 @@ class Go2VelocityEnv(VecEnv):
             q_home=self.q_home, q_lo=self.q_lo, q_hi=self.q_hi, torque=torque, action=self.action,
             last_action=self.last_action, first_contact=first_contact, air_time=air_at_touch, terminated=fell,
             sigma=float(rc["tracking_sigma"]), air_time_target=float(rc["air_time_target"]),
-            contact=contact, foot_clearance=k["foot_z"] - C.FOOT_RADIUS, swing_height=self.gait.swing_height,
-            desired_contact=self.gait.desired_contact(np.linalg.norm(self.cmd, axis=1) > R.MOVING),
         )  # fmt: skip
+        if self.gait.enabled:  # the schedule's terms (dropped from self.scales without the clock)
+            ctx.contact, ctx.foot_clearance = contact, k["foot_z"] - C.FOOT_RADIUS
+            ctx.swing_height = self.gait.swing_height
+            ctx.desired_contact = self.gait.desired_contact(np.linalg.norm(self.cmd, axis=1) > R.MOVING)
         reward = np.zeros(self.num_envs)
         for name, scale in self.scales.items():
             term = R.TERMS[name](ctx) * scale * self.dt

@@ -13,7 +13,13 @@ from spikevla_cli.envs.go2_velocity import Go2VelocityEnv
 from spikevla_cli.errors import SpikevlaError
 from tests.envs.test_go2_env import env_cfg
 
-TROT = {"enabled": True, "frequency_hz": 2.0, "offsets": [0.0, 0.5, 0.5, 0.0], "duty": 0.5}
+TROT = {
+    "enabled": True,
+    "frequency_hz": 2.0,
+    "offsets": [0.0, 0.5, 0.5, 0.0],
+    "duty": 0.5,
+    "swing_height": 0.08,
+}
 
 
 def test_phase_advances_by_frequency_times_dt_and_wraps() -> None:
