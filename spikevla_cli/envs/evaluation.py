@@ -143,8 +143,11 @@ NEURON_UPDATE_OPS = {"if": (0, 1), "lif": (1, 1), "clif": (2, 2)}
 
 
 class SpikeCounter:
-    """Forward hooks on Spike-A's layers: counts nonzero input spikes per inference for SOP accounting.
+    """A forward hook on Spike-A: counts nonzero input spikes of every layer per inference for SOP accounting.
 
+    It reads ``actor.last_spikes`` (the inputs of ``fcs.0..``, then the output spikes in the rate readout), not
+    hooks on the ``Linear`` modules: the membrane readout applies the last layer to a time-weighted sum of its
+    input spikes (snn.bptt), whose nonzeros are not the spikes the hardware would receive.
     ``stats()`` returns the paper's layer list (encoder first, charged dense; then every spiking layer's SOPs =
     input spikes x fan-out); ``ops()`` counts every operation of one inference, see :meth:`ops`.
     """
@@ -153,22 +156,15 @@ class SpikeCounter:
         self.actor = actor
         self.nnz = [0.0] * (len(actor.fcs) + 1)
         self.inferences = 0
-        self._handles = [fc.register_forward_hook(self._hook(i)) for i, fc in enumerate(actor.fcs)]
-        self._handles.append(actor.neurons[-1].register_forward_hook(self._out_hook))
+        self._handles = [actor.register_forward_hook(self._hook)]
 
-    def _hook(self, i: int):
-        def fn(_m: nn.Module, inputs: tuple[torch.Tensor, ...], _out: torch.Tensor) -> None:
-            x = inputs[0]
-            self.nnz[i] += float((x != 0).sum())
-            if i == 0:
-                self.inferences += int(x.shape[1]) if x.dim() == 3 else int(x.shape[0])
-
-        return fn
-
-    def _out_hook(
-        self, _m: nn.Module, _inputs: tuple[torch.Tensor, ...], out: torch.Tensor
-    ) -> None:  # only runs for the spiking (rate) readout
-        self.nnz[-1] += float((out != 0).sum())
+    def _hook(self, _m: nn.Module, _inputs: tuple[torch.Tensor, ...], _out: torch.Tensor) -> None:
+        spikes = self.actor.last_spikes
+        for i in range(len(self.actor.fcs)):
+            self.nnz[i] += float((spikes[i] != 0).sum())
+        if self.actor.readout == "rate":  # the output populations' spikes reach the decoder
+            self.nnz[-1] += float((spikes[-1] != 0).sum())
+        self.inferences += int(spikes[0].shape[1])
 
     def stats(self) -> list[LayerStat]:
         a = self.actor

@@ -24,6 +24,7 @@ from tensordict import TensorDict
 from torch import nn
 
 from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.snn.bptt import deterministic_encode, membrane_weights, spiking_layer
 from spikevla_cli.snn.population import PopulationDecoder, PopulationEncoder, deterministic_if_encode
 from spikevla_cli.snn.surrogate import SURROGATES
 
@@ -99,18 +100,24 @@ class SpikingNeuron(nn.Module):
         return torch.stack(out)
 
     def forward(self, current: torch.Tensor) -> torch.Tensor:
-        state, out = None, []
-        for t in range(current.shape[0]):
-            s, state = self.step(current[t], state)
-            out.append(s)
-        return torch.stack(out)
+        """(T, B, N) currents -> spikes, as one fused autograd node (snn.bptt; same values as :meth:`step`)."""
+        return spiking_layer(current, self.kind, self.th, self.cd, self.vd, self.width)
+
+    def membrane_mean(self, x: torch.Tensor, fc: nn.Linear) -> torch.Tensor:
+        """mean_t of :meth:`membrane` (fc(x)) for x (T, B, N_in), by linearity one matmul on B rows (snn.bptt)."""
+        a = membrane_weights(self.kind, x.shape[0], self.cd, self.vd)
+        z = (x.new_tensor(a) @ x.reshape(x.shape[0], -1)).reshape(x.shape[1:])  # sum_t a_t x_t, one op
+        bias = None if fc.bias is None else fc.bias * sum(a)
+        return nn.functional.linear(z, fc.weight, bias)
 
 
 class SpikingActor(nn.Module):
     """Population-coded SNN mapping normalised observations (B, D) to action means (B, A).
 
-    ``forward`` runs layer by layer over all T steps (one matmul per layer on T*B rows); :meth:`forward_stepwise`
-    runs time step by time step through the whole network. Both compute the same function (tested).
+    ``forward`` runs layer by layer over all T steps (one matmul per layer on T*B rows, each layer's neuron loop
+    one fused autograd node, the membrane readout one matmul on B rows: snn.bptt); :meth:`forward_stepwise` runs
+    time step by time step through the whole network with plain autograd ops. Both compute the same function and
+    the same gradients (tested).
     After a forward pass, :attr:`last_spikes` holds each spiking layer's (T, B, N) output for energy accounting.
     """
 
@@ -162,7 +169,10 @@ class SpikingActor(nn.Module):
         self.last_spikes: list[torch.Tensor] = []
 
     def encode(self, x: torch.Tensor) -> torch.Tensor:
-        """(B, D) -> encoder spike trains (T, B, D*P)."""
+        """(B, D) -> encoder spike trains (T, B, D*P) (fused; ``encode_stepwise`` is the plain autograd form)."""
+        return deterministic_encode(self.encoder(x), self.timesteps, **self.enc_cfg)
+
+    def encode_stepwise(self, x: torch.Tensor) -> torch.Tensor:
         return deterministic_if_encode(self.encoder(x), self.timesteps, **self.enc_cfg)
 
     def _decode(self, x: torch.Tensor) -> torch.Tensor:
@@ -176,15 +186,16 @@ class SpikingActor(nn.Module):
         for i, (fc, neuron) in enumerate(zip(self.fcs, self.neurons, strict=True)):
             if i == last and self.readout == "membrane":
                 self.last_spikes = spikes
-                return self._decode(neuron.membrane(fc(s)).mean(0))
+                return self._decode(neuron.membrane_mean(s, fc))
             s = neuron(fc(s))
             spikes.append(s)
         self.last_spikes = spikes
         return self._decode(s.mean(0))
 
     def forward_stepwise(self, x: torch.Tensor) -> torch.Tensor:
-        """Same function as :meth:`forward`, evaluated one time step at a time through every layer."""
-        enc = self.encode(x)
+        """Same function as :meth:`forward`, evaluated one time step at a time through every layer with plain
+        autograd ops (the reference the fused BPTT of :meth:`forward` is tested against)."""
+        enc = self.encode_stepwise(x)
         states: list[tuple | None] = [None] * len(self.fcs)
         n_spiking = len(self.fcs) - (1 if self.readout == "membrane" else 0)
         out = self.neurons[-1]

@@ -11,20 +11,33 @@ from spikevla_cli.envs.evaluation import NEURON_UPDATE_OPS, SpikeCounter
 from spikevla_cli.models.spike_a import SpikingActor
 
 
-def _counted(actor: SpikingActor, batch: int = 64) -> SpikeCounter:
+def _counted(actor: SpikingActor, batch: int = 64, x: torch.Tensor | None = None) -> SpikeCounter:
     counter = SpikeCounter(actor)
     with torch.no_grad():
-        actor(torch.randn(batch, 48))
+        actor(torch.randn(batch, 48) if x is None else x)
     return counter
+
+
+def _layer_inputs(actor: SpikingActor, x: torch.Tensor) -> list[torch.Tensor]:
+    """Input spikes of fcs.0, fcs.1, ... recomputed layer by layer (independent of the counter's source)."""
+    with torch.no_grad():
+        s = actor.encode_stepwise(x)
+        inputs = [s]
+        for fc, neuron in zip(actor.fcs[:-1], actor.neurons[:-1], strict=True):
+            s = neuron(fc(s))
+            inputs.append(s)
+    return inputs
 
 
 @pytest.mark.parametrize("readout", ["membrane", "rate"])
 def test_ops_charge_encoder_synapses_biases_and_readout(readout: str) -> None:
     torch.manual_seed(0)
     actor = SpikingActor(48, 12, [32, 16], timesteps=3, pop_dim=5, readout=readout, encoder={"lam": "auto"})
-    counter = _counted(actor)
+    x = torch.randn(64, 48)
+    counter = _counted(actor, x=x)
     ops = counter.ops()
-    spikes = [float((s != 0).sum()) / 64 for s in actor.last_spikes]  # inputs of fcs.0, fcs.1, fcs.2
+    spikes = [float((s != 0).sum()) / 64 for s in _layer_inputs(actor, x)]  # inputs of fcs.0, fcs.1, fcs.2
+    assert spikes[2] > 0  # the last layer's input spikes are charged in both readouts
     assert ops["encoder_macs"] == 2 * 240  # receptive field + lambda scaling (lambda = 4/3 != 1)
     assert ops["encoder_acs"] == pytest.approx(3 * 240 + spikes[0])  # T membrane adds + one reset per spike
     for i, fan_out in enumerate((32, 16, 120)):

@@ -1,4 +1,4 @@
-"""Spike-A actor: single-step == multi-step, surrogate gradients reach every layer, rsl_rl model surface."""
+"""Spike-A actor: single-step == multi-step (values and gradients), surrogate gradients reach every layer, rsl_rl model surface."""
 
 from __future__ import annotations
 
@@ -18,7 +18,15 @@ def test_single_step_equals_multi_step(neuron: str, readout: str) -> None:
         48, 12, [64, 32], timesteps=4, pop_dim=5, neuron=neuron, readout=readout, head="tanh"
     )
     x = torch.randn(16, 48) * 2
-    torch.testing.assert_close(actor(x), actor.forward_stepwise(x))
+    fused, plain = actor(x), actor.forward_stepwise(x)  # fused BPTT (snn.bptt) vs plain autograd step loop
+    torch.testing.assert_close(fused, plain)
+    params = list(actor.parameters())
+    for g_fused, g_plain in zip(
+        torch.autograd.grad(fused.square().sum(), params),
+        torch.autograd.grad(plain.square().sum(), params),
+        strict=True,
+    ):
+        torch.testing.assert_close(g_fused, g_plain, rtol=1e-4, atol=1e-5)
 
 
 def test_neuron_dynamics_by_hand() -> None:
