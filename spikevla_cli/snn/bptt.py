@@ -3,7 +3,7 @@
 Spike-A's layers are small (<= 256 neurons), so a PPO update spends more time in autograd's per-op bookkeeping
 (8-10 elementwise nodes per neuron per time step, each saving its inputs) than in the matmuls. Here the whole
 T-step loop of a layer is one :class:`torch.autograd.Function`: the forward runs the same update equations as
-``SpikingNeuron.step`` in the same order (bit-identical spikes), saves only the membrane and the reset factor,
+``SpikingNeuron.step`` in the same order (bit-identical spikes), saves only the membrane (and the reset factor for lif/clif),
 and the backward is the reverse-time recursion below. ``SpikingActor.forward_stepwise`` keeps the plain
 autograd path; tests compare values and gradients of the two.
 
@@ -20,12 +20,15 @@ The gradient flows through the reset term s_{t-1} as in PopSAN's autograd code, 
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import torch
 
 
 class _SpikingLayer(torch.autograd.Function):
-    # Every op writes into a preallocated float buffer or works in place: on CPU a fresh (B, N) result or a
-    # bool comparison costs 3-5x an in-place float op of the same size (scripts/bench_go2_env.py, docs/policy.md).
+    # Every op writes into a preallocated float buffer or works in place: on this CPU a bool comparison plus a
+    # cast costs ~10x an in-place float op of the same size (docs/policy.md, Speed). The surrogate is the rect
+    # window, the only one in snn.surrogate.SURROGATES.
     @staticmethod
     def forward(  # type: ignore[override]
         ctx: torch.autograd.function.FunctionCtx,
@@ -38,7 +41,7 @@ class _SpikingLayer(torch.autograd.Function):
     ) -> torch.Tensor:
         spikes = torch.empty_like(current)
         volts = torch.empty_like(current)  # if: pre-reset u_t; lif/clif: v_t
-        quiet = torch.empty_like(current)  # 1 - s_t, the reset factor
+        quiet = None if kind == "if" else torch.empty_like(current)  # 1 - s_t, the lif/clif reset factor
         c = current[0].clone() if kind == "clif" else None
         tmp = torch.empty_like(current[0])
         volts[0].copy_(current[0])
@@ -53,7 +56,8 @@ class _SpikingLayer(torch.autograd.Function):
                     torch.mul(volts[t - 1], vd, out=tmp).mul_(quiet[t - 1])
                     torch.add(tmp, current[t] if c is None else c, out=volts[t])
             torch.ge(volts[t], th, out=spikes[t])
-            torch.lt(volts[t], th, out=quiet[t])
+            if quiet is not None:
+                torch.lt(volts[t], th, out=quiet[t])
         ctx.save_for_backward(volts, quiet)
         ctx.kind, ctx.th, ctx.cd, ctx.vd, ctx.width = kind, th, cd, vd, width
         return spikes
@@ -96,7 +100,8 @@ def spiking_layer(
     return _SpikingLayer.apply(current, kind, th, cd, vd, width)
 
 
-def membrane_weights(kind: str, steps: int, cd: float, vd: float) -> list[float]:
+@lru_cache(maxsize=64)
+def membrane_weights(kind: str, steps: int, cd: float, vd: float) -> tuple[float, ...]:
     """a_k with mean_t v_t = sum_k a_k I_k for the non-spiking (threshold-free) readout of ``kind``.
 
     The readout's charge dynamics are linear, so its T-step mean is a fixed weighting of the input currents:
@@ -112,7 +117,17 @@ def membrane_weights(kind: str, steps: int, cd: float, vd: float) -> list[float]
         for t in range(k, steps):  # contribution of I_k to v_t, summed over the remaining steps
             total += sum(dv ** (t - j) * dc ** (j - k) for j in range(k, t + 1))
         weights.append(total / steps)
-    return weights
+    return tuple(weights)  # cached: the constants of a readout are computed once, not every control step
+
+
+@lru_cache(maxsize=64)
+def _encode_gradient(steps: int, lam: float, theta: float, eps: float) -> tuple[float, ...]:
+    """dy_t/dA of the straight-through encoder: p_1 = lam, p_t = lam + (1 - theta + eps) p_{t-1} (constants)."""
+    p, coeffs = 0.0, []
+    for _ in range(steps):
+        p = lam + (1.0 - theta + eps) * p
+        coeffs.append(p)
+    return tuple(coeffs)
 
 
 class _DeterministicEncode(torch.autograd.Function):
@@ -132,12 +147,9 @@ class _DeterministicEncode(torch.autograd.Function):
             if t > 0:
                 m.sub_(torch.mul(out[t - 1], theta - eps, out=tmp)).add_(drive)
             torch.ge(m, theta, out=out[t])
-        # straight-through spikes: dy_t/dA = p_t, p_1 = lam, p_t = lam + (1 - theta + eps) p_{t-1} (constants)
-        p, coeffs = 0.0, []
-        for _ in range(steps):
-            p = lam + (1.0 - theta + eps) * p
-            coeffs.append(p)
-        ctx.coeffs = torch.tensor(coeffs, dtype=stimulus.dtype, device=stimulus.device)
+        ctx.coeffs = torch.tensor(
+            _encode_gradient(steps, lam, theta, eps), dtype=stimulus.dtype, device=stimulus.device
+        )
         return out
 
     @staticmethod

@@ -234,7 +234,7 @@ class NavilaVLA(nn.Module):
             step = torch.tensor([[nxt]], device=self.device)
             kv = out.cache if key == "cache" else out.past_key_values
             out = self.llm(input_ids=step, use_cache=True, logits_to_keep=1, **{key: kv})
-        return self.tokenizer.decode(new, skip_special_tokens=True).strip()
+        return self.tokenizer.decode(new, skip_special_tokens=True)
 
     # ---- gradient checkpointing (called by HF Trainer) -----------------------------------------------------
     def activation_checkpointing_enable(

@@ -60,9 +60,9 @@ def test_fused_encoder_matches_straight_through_loop() -> None:
 
 def test_membrane_weights_by_hand() -> None:
     # clif (cd .5, vd .75), T=3: I_0 reaches v_0..v_2 with 1, .75+.5, .75^2+.75*.5+.5^2; I_1: 1, 1.25; I_2: 1
-    assert membrane_weights("clif", 3, 0.5, 0.75) == pytest.approx([3.4375 / 3, 2.25 / 3, 1 / 3])
-    assert membrane_weights("if", 3, 0.5, 0.75) == pytest.approx([1.0, 2 / 3, 1 / 3])
-    assert membrane_weights("lif", 2, 0.5, 0.75) == pytest.approx([1.75 / 2, 0.5])
+    assert membrane_weights("clif", 3, 0.5, 0.75) == pytest.approx((3.4375 / 3, 2.25 / 3, 1 / 3))
+    assert membrane_weights("if", 3, 0.5, 0.75) == pytest.approx((1.0, 2 / 3, 1 / 3))
+    assert membrane_weights("lif", 2, 0.5, 0.75) == pytest.approx((1.75 / 2, 0.5))
 
 
 @pytest.mark.parametrize("kind", ["if", "lif", "clif"])

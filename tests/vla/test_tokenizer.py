@@ -17,7 +17,7 @@ def test_multi_word_tokens_decode_with_spaces_and_parse(max_token_length: int) -
     assert "▁" in tok.convert_ids_to_tokens(first)[0][1:]  # the first token spans words: the case that broke
     for text in SENTENCES:
         ids = tok(text, add_special_tokens=False)["input_ids"]
-        decoded = tok.decode(ids, skip_special_tokens=True).strip()
+        decoded = tok.decode(ids, skip_special_tokens=True)
         assert decoded == text
         assert parse_action(decoded) == parse_action(text) and parse_action(decoded).valid
 
@@ -31,5 +31,5 @@ def test_tokenizer_saved_with_the_metaspace_decoder_is_repaired_on_load(tmp_path
     assert parse_action(tok.decode(ids, skip_special_tokens=True)).valid is False  # the bug: "...isstop."
     tok.save_pretrained(tmp_path)
     loaded = load_tokenizer(tmp_path)
-    assert loaded.decode(ids, skip_special_tokens=True).strip() == "The next action is stop."
+    assert loaded.decode(ids, skip_special_tokens=True) == "The next action is stop."
     assert repair_decoder(loaded) is loaded
