@@ -81,6 +81,7 @@ class Dagger(Section):
     episodes: PosInt | None = None
     beta: Prob = None
     max_steps: PosInt = None
+    continue_after_stop: Bool = None
 
 
 class FinetuneData(Section):

@@ -128,6 +128,8 @@ def _dagger_jobs(cfg: DictConfig, episodes: EpisodeSet) -> list[tuple]:
     path = resolve_path(str(dg.policy))  # the stage's check() refused a missing directory
     policy = DaggerPolicy(path, int(cfg.model.frames), int(cfg.model.image_size))
     extra = {"noise": [float(dg.beta)], "max_steps": int(dg.max_steps), "dagger_policy": fingerprint(path)}
+    if dg.get("continue_after_stop"):  # only in the key when on: caches of earlier rounds keep their keys
+        extra["dagger_continue_after_stop"] = True
     left, jobs = (None if dg.get("episodes") is None else int(dg.episodes)), []
     for root, eps in episodes.groups:
         eps = eps if left is None else eps[:left]

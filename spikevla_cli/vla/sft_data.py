@@ -74,11 +74,13 @@ def replay(
 
 def rollout(
     sim: DiscreteSim, episode: VLNEpisode, image_size: int, frames: int, noise: float, rng: np.random.Generator, max_steps: int = 500,
-    policy: Callable | None = None,
+    policy: Callable | None = None, continue_after_stop: bool = False,
 ) -> tuple[list, list[tuple[list[int], NavAction]]]:  # fmt: skip
     """One labelled rollout: (frames ``(S, S, 3)`` uint8, [(frame indices, oracle label)]).
 
     With ``noise == 0`` and no policy this is :func:`replay` of the episode's ground-truth actions.
+    ``continue_after_stop``: a policy's stop where the oracle would not stop is labelled like any other state,
+    then the oracle's action is executed instead, so the rollout goes on to the states after it.
     """
     if noise == 0 and policy is None and episode.gt_actions:
         return replay(sim, episode, image_size, frames)
@@ -93,6 +95,8 @@ def rollout(
         act = label
         if policy is not None and rng.random() < noise:
             act = policy(seen, episode)  # DAgger: the model acts, the oracle labels
+            if continue_after_stop and act.kind == "stop" and label.kind != "stop":
+                act = label  # a premature stop: its sample is recorded above; ending here would lose the rest
         elif policy is None and rng.random() < noise:
             act = NavAction(KINDS[int(rng.integers(1, 4))], 1)
         if act.kind == "stop":
@@ -125,7 +129,7 @@ def _render_shard(
         for i, lvl in shard:
             seen, samples = rollout(
                 sim, episodes[i], int(spec["image_size"]), int(spec["frames"]), float(lvl), rng,
-                int(spec["max_steps"]), policy,
+                int(spec["max_steps"]), policy, bool(spec.get("dagger_continue_after_stop", False)),
             )  # fmt: skip
             f.write(np.stack(seen).tobytes())
             for idx, lab in samples:

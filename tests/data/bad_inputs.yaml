@@ -354,6 +354,7 @@ cases:
     - ["data.noise=[nan]", data.noise]
     - [data.stop_duplicates=0, data.stop_duplicates]
     - [data.max_steps=0, data.max_steps]
+    - [data.dagger.continue_after_stop=maybe, data.dagger.continue_after_stop]
     - [data.shard_episodes=0, data.shard_episodes]
     - [data.render_workers=0, data.render_workers]
     - [data.sensor.width=0, data.sensor.width]

@@ -86,3 +86,23 @@ def test_dagger_rollout_executes_the_policy_and_labels_with_the_oracle(tiny_ckpt
     dirs = build_cache([episode], lambda: sim, tmp_path, spec, 1, False, policy)  # closes the simulator
     _, smp = load_shards(dirs, 32)
     assert [int(k) for k in smp["kind"]] == [lab.action_id for _, lab in samples]  # the same rollout, cached
+
+
+def test_a_premature_stop_is_labelled_and_the_rollout_goes_on(episode) -> None:
+    """A policy that always stops: ended at once by default; with continue_after_stop every stop is a premature
+    one (labelled with the oracle's action), the oracle's action is executed, and the rollout is the oracle's."""
+    from spikevla_cli.vla.actions import NavAction
+
+    sim = DiscreteSim(DATA / "scenes", SimConfig(width=48, height=48, shortest_path_sensor=True))
+
+    def always_stop(seen, ep) -> NavAction:
+        return NavAction("stop", 0)
+
+    _, ended = rollout(sim, episode, 32, 4, noise=1.0, rng=np.random.default_rng(0), policy=always_stop)
+    assert len(ended) == 1 and ended[0][1].kind != "stop"
+    frames, went_on = rollout(sim, episode, 32, 4, noise=1.0, rng=np.random.default_rng(0), policy=always_stop,
+                              continue_after_stop=True)  # fmt: skip
+    # noise 0 with a policy: the policy is never asked, every move is the oracle's (the simulator's oracle path)
+    clean = rollout(sim, episode, 32, 4, noise=0.0, rng=np.random.default_rng(0), policy=always_stop)[1]
+    assert [lab for _, lab in went_on] == [lab for _, lab in clean]  # the oracle's own path, label for label
+    assert went_on[-1][1].kind == "stop" and len(went_on) > 1 and len(frames) == went_on[-1][0][-1] + 1

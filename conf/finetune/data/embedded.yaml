@@ -21,6 +21,8 @@ dagger:                       # DAgger round (vla/dagger.py): a trained VLA driv
   episodes: 1000              # first N train episodes rolled out by the policy (one rollout each)
   beta: 0.5                   # P(the policy's action is executed) per decision point; else the oracle's
   max_steps: 200              # primitive steps per DAgger rollout (a stuck policy would burn VLN-CE's 500)
+  continue_after_stop: true   # a premature stop of the policy is labelled, then the oracle's action is executed and
+                              # the rollout goes on (VLN-CE's DAgger ends there); false: end the rollout at it
 sensor:                       # conf/benchmark/embedded.yaml task (VLN-CE R2R), rendered smaller:
   width: 96                   # 96 px resized to 64 differs from 224 px resized to 64 by 0.5/255 mean |dpx|
   height: 96                  # (docs/vla.md) at a quarter of the render time
