@@ -1,13 +1,14 @@
 #!/usr/bin/env python
 """Spike-L simulation cost: wall time of one spiking LLM forward over the ANN's (target ratio <= 2.0).
 
-    python scripts/bench_spike_l.py [--frames 8] [--tokens-per-frame 4] [--text-tokens 56] [--hidden 128]
+    python scripts/bench_spike_l.py [--frames 8] [--tokens-per-frame 1] [--text-tokens 37] [--hidden 128]
         [--intermediate 352] [--heads 4] [--layers 4] [--vocab 2048] [--batches 1 8] [--repeats 7] [--threads 1]
         [--timesteps 16] [--merge-window 8] [--salient-fraction 0.1] [--json]
 
 A random LlamaForCausalLM built from config (the defaults are the shipped embedded VLA's LLM shape and sequence:
-width 128, MLP 352, 4 heads, 4 layers, 2,048 tokens; 8 frames x 4 visual tokens, then 56 text tokens = 88, as in
-data/checkpoints/vla_embedded; NaVILA's token layout) is converted with conf/spike_l/default.yaml's
+width 128, MLP 352, 4 heads, 4 layers, 2,048 tokens; 8 frames x 1 visual token, then 37 text tokens = 45, the
+median prompt of data/checkpoints/vla_embedded over the val_unseen instructions; NaVILA's token layout; the
+checkpoint before 2026-12-17 had 4 tokens per frame and 88 positions: --tokens-per-frame 4 --text-tokens 56) is converted with conf/spike_l/default.yaml's
 settings on 4 calibration batches, then the ANN forward and the spiking forward (the same call, with the
 modality mask) are timed interleaved in ONE process, so load from other processes hits both alike; medians.
 With --json the last line is a JSON object with ``ratio`` (median times, the worst of the batch sizes), one ratio
@@ -49,8 +50,8 @@ def _inputs(model, batch: int, n_vis: int, n_txt: int, seed: int) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--frames", type=int, default=8)
-    ap.add_argument("--tokens-per-frame", type=int, default=4)
-    ap.add_argument("--text-tokens", type=int, default=56)
+    ap.add_argument("--tokens-per-frame", type=int, default=1)
+    ap.add_argument("--text-tokens", type=int, default=37)
     ap.add_argument("--hidden", type=int, default=128)
     ap.add_argument("--layers", type=int, default=4)
     ap.add_argument("--intermediate", type=int, default=352, help="MLP width (0: 4 x hidden)")

@@ -10,7 +10,8 @@ projector_path: null
 init: null                    # a vla/ dir of spikevla finetune: start from its weights and tokenizer (DAgger rounds)
 tokenizer:                    # BPE trained on the SFT instructions + prompt + action sentences
   vocab_size: 2048
-  max_token_length: 24        # merges may span words up to this many characters (short sequences on CPU)
+  max_token_length: 64        # merges may span words up to this many characters: NaVILA's fixed prompt and the
+                              # templated phrases become a few tokens (39 LLM positions per sample, 72 at 24)
 vision:
   name_or_path: null          # null: build from `config`
   config:                     # SiglipVisionConfig; image_size comes from model.image_size
@@ -18,7 +19,8 @@ vision:
     intermediate_size: 384    # 4x hidden (so400m: 4304)
     num_hidden_layers: 2      # so400m: 27
     num_attention_heads: 4
-    patch_size: 16            # 4x4 patches -> 2x2 fold -> 4 tokens per frame (so400m@384: 27x27 -> 196)
+    patch_size: 32            # 2x2 patches -> 2x2 fold -> 1 token per frame (so400m@384: 27x27 -> 196); 16: 4 tokens,
+                              # 1.9x slower SFT, and worse in closed loop at the 90-min budget (docs/vla.md)
     hidden_act: gelu_pytorch_tanh
     layer_norm_eps: 1.0e-6
     vision_use_head: false    # the projector reads patch tokens; SigLIP's pooling head is unused
