@@ -8,9 +8,10 @@
 A random LlamaForCausalLM built from config (the defaults are the shipped embedded VLA's LLM shape and sequence:
 width 128, MLP 352, 4 heads, 4 layers, 2,048 tokens; 8 frames x 1 visual token, then 37 text tokens = 45, the
 median prompt of data/checkpoints/vla_embedded over the val_unseen instructions; NaVILA's token layout; the
-checkpoint before 2026-12-17 had 4 tokens per frame and 88 positions: --tokens-per-frame 4 --text-tokens 56) is converted with conf/spike_l/default.yaml's
-settings on 4 calibration batches, then the ANN forward and the spiking forward (the same call, with the
-modality mask) are timed interleaved in ONE process, so load from other processes hits both alike; medians.
+checkpoint before 2026-12-17 had 4 tokens per frame and 88 positions: --tokens-per-frame 4 --text-tokens 56)
+is converted with conf/spike_l/default.yaml's settings on 4 calibration batches, then the ANN forward and the
+spiking forward (the same call, with the modality mask) are timed interleaved in ONE process, so load from
+other processes hits both alike; medians.
 With --json the last line is a JSON object with ``ratio`` (median times, the worst of the batch sizes), one ratio
 per batch, ``ratio_min_b*`` (fastest over fastest run) and ``ratio_cpu`` (thread CPU time instead of wall time):
 both less sensitive to other jobs on shared cores.

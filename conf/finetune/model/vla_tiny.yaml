@@ -11,7 +11,7 @@ init: null                    # a vla/ dir of spikevla finetune: start from its 
 tokenizer:                    # BPE trained on the SFT instructions + prompt + action sentences
   vocab_size: 2048
   max_token_length: 64        # merges may span words up to this many characters: NaVILA's fixed prompt and the
-                              # templated phrases become a few tokens (39 LLM positions per sample, 72 at 24)
+                              # templated phrases become a few tokens (median 45 LLM positions on val_unseen, ~79 at 24)
 vision:
   name_or_path: null          # null: build from `config`
   config:                     # SiglipVisionConfig; image_size comes from model.image_size
