@@ -7,6 +7,7 @@ _target_: spikevla_cli.vla.agent.VLAAgent
 checkpoint: data/checkpoints/vla_embedded   # a VLA directory written by `spikevla finetune` (<run dir>/vla) or `spikevla convert target=vla`
 device: ${device}
 instructions: own              # own | shuffled (each episode gets another episode's instruction: the ablation)
+stop_bias: 0.0                 # added to the stop answer's logit where it leaves the other actions; < 0 stops less (0: NaVILA's greedy decoding; docs/vla.md)
 split: ${oc.select:benchmark.split,val_unseen}   # the instruction pool for `shuffled` (calibration must use another split)
 torch_threads: 1               # torch intra-op threads (a shared 2-core CPU)
 e_mac_pj: ${energy.e_mac_pj}   # energy: dense MACs x E_MAC ...

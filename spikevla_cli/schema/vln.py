@@ -117,6 +117,7 @@ class Agent(Section):
     seed: Int = None
     checkpoint: Name | None = None  # agent=vla: a VLA directory (its files are checked when it is loaded)
     instructions: Literal["own", "shuffled"] = None
+    stop_bias: Float = None  # agent=vla: added to the stop answer's logit (0: NaVILA's plain greedy decoding)
     torch_threads: PosInt | None = None
     # agent=vla (SpikeVLA: docs/spike_l.md)
     spiking: Bool = None

@@ -56,7 +56,8 @@ class VLAAgent:
                  e_ac_pj: float | None = None, mac_bits: Sequence[int] | None = None,
                  ac_bits: Sequence[int] | None = None, modules: Sequence[str] = ("vision", "llm"), timesteps: int = 16,
                  spike_l: Mapping | None = None, spike_v: Mapping | None = None, quant: str | None = None,
-                 calibration: Mapping | None = None, cache_dir: str | None = None) -> None:  # fmt: skip
+                 calibration: Mapping | None = None, cache_dir: str | None = None,
+                 stop_bias: float = 0.0) -> None:  # fmt: skip
         from spikevla_cli.runtime import resolve_device
         from spikevla_cli.vla import spiking as sp
         from spikevla_cli.vla.meter import VLAMeter
@@ -78,6 +79,7 @@ class VLAAgent:
         else:  # the ANN, its INT4 baseline, or SpikeVLA converted at start-up (or loaded from the cache)
             self.vla = sp.prepare(Path(path), settings, resolve_device(device), cache_dir, split)
         self.settings = settings
+        self.stop_bias = float(stop_bias)
         self.meta, self.mode, self.split = self.vla.meta, instructions, str(split)
         self.meter = VLAMeter(self.vla, e_mac_pj, e_ac_pj, mac_bits, ac_bits)
         self.mem_mb = self.meter.mem_mb()
@@ -134,7 +136,7 @@ class VLAAgent:
                 idx, self.frames, self.tokens, self.meter.encode, self._black_tokens
             )
         self.stats["vision_calls"] += calls
-        text = self.meter.answer(self.ids, visual)
+        text = self.meter.answer(self.ids, visual, self.stop_bias)
         self.stats["queries"] += 1
         action = parse_action(text)
         self.last_text = text

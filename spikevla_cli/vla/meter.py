@@ -92,13 +92,13 @@ class VLAMeter:
         self.c["projector_macs"] += n * p
         return out
 
-    def answer(self, ids: list[int], visual: torch.Tensor) -> str:
+    def answer(self, ids: list[int], visual: torch.Tensor, stop_bias: float = 0.0) -> str:
         """``vla.answer`` with the LLM's operations counted (prefill and every decoded token)."""
         from spikevla_cli.snn.spike_l import counting, recording
 
         if self.spiking_llm:
             with recording(self.vla.llm) as rec:
-                text = self.vla.answer(ids, visual)
+                text = self.vla.answer(ids, visual, stop_bias)
             t = rec.totals()
             self.c["language_macs"] += t["macs"]
             self.c["language_sops"] += t["sops"]
@@ -106,7 +106,7 @@ class VLAMeter:
             self.c["language_slots"] += t["slots"]
             return text
         with counting(self.vla.llm) as cnt:
-            text = self.vla.answer(ids, visual)
+            text = self.vla.answer(ids, visual, stop_bias)
         self.c["language_macs"] += cnt["macs"]
         return text
 

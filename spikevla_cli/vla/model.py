@@ -29,7 +29,7 @@ from torch import nn
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vla.frames import preprocess
-from spikevla_cli.vla.prompt import IGNORE, IMAGE_ID, NAVILA_PROMPT
+from spikevla_cli.vla.prompt import IGNORE, IMAGE_ID, NAVILA_PROMPT, answer_ids
 
 if TYPE_CHECKING:
     from transformers import PreTrainedTokenizerBase
@@ -214,8 +214,13 @@ class NavilaVLA(nn.Module):
         return out
 
     @torch.no_grad()
-    def answer(self, ids: list[int], visual: torch.Tensor) -> str:
-        """Greedy decoding (NaVILA: temperature 0) of the answer for prompt ``ids`` and ``visual (F, T, D)``."""
+    def answer(self, ids: list[int], visual: torch.Tensor, stop_bias: float = 0.0) -> str:
+        """Greedy decoding (NaVILA: temperature 0) of the answer for prompt ``ids`` and ``visual (F, T, D)``.
+
+        ``stop_bias`` is added to the logit of the stop answer's token at the position where the stop sentence
+        leaves every other action sentence (:func:`stop_branch`), and only when the answer decoded so far is
+        the stop sentence's prefix: < 0 makes the model stop less often, 0 is plain greedy decoding.
+        """
         import inspect
 
         x = torch.tensor([self.expand(ids)], device=self.device)
@@ -226,8 +231,15 @@ class NavilaVLA(nn.Module):
         extra = {"modality_mask": x == IMAGE_ID} if hasattr(self.llm, "spike_l_config") else {}
         out = self.llm(inputs_embeds=emb, use_cache=True, logits_to_keep=1, **extra)
         eos, new = self.tokenizer.eos_token_id, []
+        if stop_bias and "_stop_branch" not in self.__dict__:  # tokenized once per model
+            self.__dict__["_stop_branch"] = stop_branch(self.tokenizer)
+        prefix, stop_tok = self.__dict__["_stop_branch"] if stop_bias else ([], -1)
         for _ in range(self.meta.max_new_tokens):
-            nxt = int(out.logits[0, -1].argmax())
+            logits = out.logits[0, -1]
+            if stop_bias and new == prefix:
+                logits = logits.clone()
+                logits[stop_tok] += stop_bias
+            nxt = int(logits.argmax())
             if nxt == eos:
                 break
             new.append(nxt)
@@ -342,3 +354,20 @@ class NavilaVLA(nn.Module):
         except SpikevlaError as e:  # tokenizer vs LLM, image size vs tower: name the checkpoint
             raise SpikevlaError(f"{key}={path}: {e}") from None
         return model.to(device).eval()
+
+
+def stop_branch(tokenizer: PreTrainedTokenizerBase) -> tuple[list[int], int]:
+    """(prefix, token): the answer tokens the stop sentence shares with other action sentences, and its first
+    token that no other action sentence has at that position (where greedy decoding chooses to stop).
+
+    Embedded tokenizer: every action sentence is one token, so the prefix is empty; Llama's: "The next action
+    is" is shared and " stop" is the token.
+    """
+    from spikevla_cli.vla.actions import ALL_ACTIONS
+
+    sentences = [answer_ids(tokenizer, a.text())[:-1] for a in ALL_ACTIONS]
+    stop, others = sentences[0], sentences[1:]
+    for i, tok in enumerate(stop):
+        if not any(o[: i + 1] == stop[: i + 1] for o in others):
+            return stop[:i], tok
+    raise SpikevlaError("tokenizer: the stop answer is a prefix of another action sentence")

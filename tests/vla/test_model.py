@@ -229,3 +229,41 @@ def test_navila_8b_shapes_on_the_meta_device() -> None:
     assert proj.fc1.in_features == 4608  # 1152 x 4 (2x2 fold), NaVILA's LayerNorm(4608) -> Linear(4608, 4096)
     n = sum(p.numel() for p in llm.parameters()) / 1e9
     assert 7.9 < n < 8.1  # Llama-3-8B
+
+
+def test_stop_branch_is_where_the_stop_sentence_leaves_the_others(tiny_vla) -> None:
+    from spikevla_cli.vla.actions import ALL_ACTIONS
+    from spikevla_cli.vla.model import stop_branch
+    from spikevla_cli.vla.prompt import answer_ids
+
+    tok = tiny_vla.tokenizer  # merges of at most 12 characters: every action sentence is several tokens
+    prefix, stop = stop_branch(tok)
+    sentences = [answer_ids(tok, a.text())[:-1] for a in ALL_ACTIONS]
+    assert prefix and sentences[0][: len(prefix) + 1] == [*prefix, stop]  # on the stop sentence ...
+    assert not any(s[: len(prefix) + 1] == [*prefix, stop] for s in sentences[1:])  # ... and on no other
+    assert any(s[: len(prefix)] == prefix for s in sentences[1:])  # where another action could still follow
+
+
+def test_stop_bias_moves_only_the_stop_decision() -> None:
+    from spikevla_cli.vla.model import stop_branch
+    from spikevla_cli.vla.tokenizer import train_tokenizer
+    from tests.vla.conftest import CORPUS
+
+    tok = train_tokenizer(CORPUS, vocab_size=300, max_token_length=64)  # the embedded default: 1 token/action
+    torch.manual_seed(0)
+    vla = build_vla(TINY, tok, seed=0).eval()
+    prefix, stop = stop_branch(tok)
+    assert prefix == []  # decided at the first answer token
+    ids = build_ids(
+        tok, NAVILA_PROMPT, "Walk out of the bedroom and stop next to the purple lamp.", TINY["frames"]
+    )
+    shown = tok.decode([stop], skip_special_tokens=True)
+    torch.manual_seed(1)
+    for _ in range(4):
+        vis = vla.encode_frames(torch.randint(0, 255, (TINY["frames"], 32, 32, 3), dtype=torch.uint8))
+        plain = vla.answer(ids, vis)
+        assert vla.answer(ids, vis, stop_bias=0.0) == plain
+        assert vla.answer(ids, vis, stop_bias=1e4).startswith(shown)  # forced onto the stop answer
+        assert not vla.answer(ids, vis, stop_bias=-1e4).startswith(shown)  # never takes it
+        if not plain.startswith(shown):  # a bias against stop leaves a non-stop answer as it was
+            assert vla.answer(ids, vis, stop_bias=-3.0) == plain
