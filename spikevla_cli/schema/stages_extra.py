@@ -77,7 +77,7 @@ class Sensor(Section):
 
 
 class Dagger(Section):
-    policy: Name | None = None
+    policy: Name | list[Name] | None = None  # one VLA dir, or every earlier round's (aggregated DAgger)
     episodes: PosInt | None = None
     beta: Prob = None
     max_steps: PosInt = None

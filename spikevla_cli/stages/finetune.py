@@ -49,11 +49,14 @@ def check(cfg: DictConfig) -> None:
         from spikevla_cli.vla.actions import check_primitives
 
         check_primitives(cfg.data.sensor.forward_step, cfg.data.sensor.turn_angle, "data.sensor")
+    from spikevla_cli.vla.corpus import dagger_policies
     from spikevla_cli.vln.benchmark import resolve_path
 
-    for key in ("model.init", "data.dagger.policy"):  # a DAgger round's inputs exist before anything renders
-        value = OmegaConf.select(cfg, key)
-        if value and not resolve_path(str(value)).is_dir():
+    init, policies = OmegaConf.select(cfg, "model.init"), OmegaConf.select(cfg, "data.dagger.policy")
+    checks = [("model.init", init)] if init else []  # a DAgger round's inputs exist before anything renders
+    checks += [("data.dagger.policy", p) for p in dagger_policies(policies)]
+    for key, value in checks:
+        if not resolve_path(str(value)).is_dir():
             raise SpikevlaError(f"{key}={value}: no such directory (a vla/ dir written by spikevla finetune)")
     from transformers import SchedulerType
 

@@ -117,27 +117,43 @@ def tokenizer_corpus(model: DictConfig, instructions: list[str]) -> list[str]:
     )
 
 
+def dagger_policies(value: object) -> list[str]:
+    """``data.dagger.policy`` as a list of VLA dirs: one path (a round adds its own policy's rollouts) or a list
+    (DAgger proper: the rollouts of every earlier round's policy, aggregated)."""
+    if not value:
+        return []
+    return [str(value)] if isinstance(value, str) else [str(v) for v in value]
+
+
 def _dagger_jobs(cfg: DictConfig, episodes: EpisodeSet) -> list[tuple]:
-    """``data.dagger``: (root, episodes, spec extras, policy) for the first ``episodes`` train episodes."""
+    """``data.dagger``: (root, episodes, spec extras, policy) for the first ``episodes`` train episodes, per
+    policy. Each policy's rollouts have their own cache key (its fingerprint), so an earlier round's rollouts
+    are loaded from the cache, not rendered again, when the settings are the same."""
     dg = cfg.data.get("dagger")
-    if not dg or not dg.get("policy"):
+    if not dg:
         return []
     from spikevla_cli.vla.dagger import DaggerPolicy, fingerprint
     from spikevla_cli.vln.benchmark import resolve_path
 
-    path = resolve_path(str(dg.policy))  # the stage's check() refused a missing directory
-    policy = DaggerPolicy(path, int(cfg.model.frames), int(cfg.model.image_size))
-    extra = {"noise": [float(dg.beta)], "max_steps": int(dg.max_steps), "dagger_policy": fingerprint(path)}
-    if dg.get("continue_after_stop"):  # only in the key when on: caches of earlier rounds keep their keys
-        extra["dagger_continue_after_stop"] = True
-    left, jobs = (None if dg.get("episodes") is None else int(dg.episodes)), []
-    for root, eps in episodes.groups:
-        eps = eps if left is None else eps[:left]
-        left = None if left is None else left - len(eps)
-        if eps:
-            jobs.append((root, eps, extra, policy))
-        if left == 0:
-            break
+    jobs = []
+    for value in dagger_policies(dg.get("policy")):
+        path = resolve_path(value)  # the stage's check() refused a missing directory
+        policy = DaggerPolicy(path, int(cfg.model.frames), int(cfg.model.image_size))
+        extra = {
+            "noise": [float(dg.beta)],
+            "max_steps": int(dg.max_steps),
+            "dagger_policy": fingerprint(path),
+        }
+        if dg.get("continue_after_stop"):  # only in the key when on: caches of earlier rounds keep their keys
+            extra["dagger_continue_after_stop"] = True
+        left = None if dg.get("episodes") is None else int(dg.episodes)
+        for root, eps in episodes.groups:
+            eps = eps if left is None else eps[:left]
+            left = None if left is None else left - len(eps)
+            if eps:
+                jobs.append((root, eps, extra, policy))
+            if left == 0:
+                break
     return jobs
 
 
@@ -170,7 +186,7 @@ def sft_dataset(
                         hfov=float(s.hfov), render=True,
                         # the oracle's planning graph exists only with the sensor on (noisy rollouts need it)
                         shortest_path_sensor=train and (any(float(x) > 0 for x in d.noise)
-                                                        or bool((d.get("dagger") or {}).get("policy"))))  # fmt: skip
+                                                        or bool(dagger_policies((d.get("dagger") or {}).get("policy")))))  # fmt: skip
     jobs = [(root, eps, {}, None) for root, eps in episodes.groups]
     if train:
         jobs += _dagger_jobs(cfg, episodes)

@@ -53,6 +53,10 @@ def _select_parent(cfg, key: str):
     [
         ("model.init=/nonexistent/vla", "model.init=/nonexistent/vla: no such directory"),
         ("data.dagger.policy=/nonexistent/vla", "data.dagger.policy=/nonexistent/vla: no such directory"),
+        (
+            "data.dagger.policy=[data,/nonexistent/r1]",
+            "data.dagger.policy=/nonexistent/r1: no such directory",
+        ),
         ("data.dagger.beta=1.5", "data.dagger.beta=1.5"),
     ],
 )

@@ -106,3 +106,49 @@ def test_a_premature_stop_is_labelled_and_the_rollout_goes_on(episode) -> None:
     clean = rollout(sim, episode, 32, 4, noise=0.0, rng=np.random.default_rng(0), policy=always_stop)[1]
     assert [lab for _, lab in went_on] == [lab for _, lab in clean]  # the oracle's own path, label for label
     assert went_on[-1][1].kind == "stop" and len(went_on) > 1 and len(frames) == went_on[-1][0][-1] + 1
+
+
+def test_a_list_of_policies_aggregates_every_rounds_rollouts(tiny_vla, tiny_ckpt, tmp_path) -> None:
+    """data.dagger.policy=[round 0, round 1]: one job per policy and episode group, each under its own
+    fingerprint (so an earlier round's cached rollouts keep their key); one path is the single-round case."""
+    from types import SimpleNamespace
+
+    from omegaconf import OmegaConf
+
+    from spikevla_cli.vla.corpus import _dagger_jobs, dagger_policies
+
+    other = tiny_vla
+    with torch.no_grad():
+        other.projector.fc1.weight.add_(1.0)  # another round's weights
+    second = other.save_pretrained(tmp_path / "r1")
+    eps, _ = load_r2r(DATA, "train")
+    groups = SimpleNamespace(groups=[(DATA, eps[:2]), (tmp_path, eps[2:4])])
+
+    def jobs(policy):
+        cfg = OmegaConf.create(
+            {
+                "model": {"frames": 4, "image_size": 32},
+                "data": {
+                    "dagger": {
+                        "policy": policy,
+                        "episodes": 3,
+                        "beta": 1.0,
+                        "max_steps": 8,
+                        "continue_after_stop": True,
+                    }
+                },
+            }
+        )
+        return _dagger_jobs(cfg, groups)
+
+    one, both = jobs(str(tiny_ckpt)), jobs([str(tiny_ckpt), str(second)])
+    assert [len(j[1]) for j in one] == [2, 1]  # the first 3 train episodes, across the groups
+    assert [len(j[1]) for j in both] == [2, 1, 2, 1]
+    keys = [j[2]["dagger_policy"] for j in both]
+    assert keys == [fingerprint(tiny_ckpt)] * 2 + [fingerprint(second)] * 2 and keys[0] != keys[2]
+    assert [j[2] for j in one] == [j[2] for j in both[:2]]  # round 0's rollouts: the same cache key as before
+    assert (
+        dagger_policies(None) == []
+        and dagger_policies("a") == ["a"]
+        and dagger_policies(["a", "b"]) == ["a", "b"]
+    )
