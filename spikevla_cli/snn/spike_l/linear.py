@@ -169,19 +169,21 @@ class SpikeLinear(nn.Module):
             ids, runs, per_seq = modality.layout(batch, tokens, x.device)
         else:
             ids, runs, per_seq = None, [(0, n, modality.TEXT)], None
-        y = torch.empty(n, self.out_features, dtype=self.weight.dtype, device=x.device)
         if len(runs) > modality.NUM_MODALITIES and per_seq is not None:
             # every sequence has the same [visual, text] layout: each token range over the batch is one block of
-            # one modality (a copy), encoded and multiplied on its own; enough rows to amortise the ops
-            x3, y3 = x2.view(batch, tokens, c), y.view(batch, tokens, -1)
+            # one modality, gathered straight from the (batch, tokens, C) view (no row copy), encoded and
+            # multiplied on its own (enough rows to amortise the ops); the blocks' outputs are concatenated
+            x3, outs = x2.view(batch, tokens, c), []
             for a, b, m in per_seq:
-                rows = x3[:, a:b].reshape(-1, c)
-                own, run = self._plan(m), [(0, rows.shape[0], 0)]  # modality m is entry 0 of its own plan
-                out = torch.empty(rows.shape[0], self.out_features, dtype=y.dtype, device=y.device)
-                self._rows(self._gather(rows, own, run, None), own, run, out)
-                y3[:, a:b] = out.view(batch, b - a, -1)
+                own, rows = self._plan(m), batch * (b - a)  # modality m is entry 0 of its own plan
+                xg = torch.index_select(x3[:, a:b], 2, own.gathers[0]).float()
+                out = torch.empty(batch, b - a, self.out_features, dtype=self.weight.dtype, device=x.device)
+                self._rows(xg.view(rows, len(own.steps), own.width), own, [(0, rows, 0)], out.view(rows, -1))
+                outs.append(out)
+            y = torch.cat(outs, 1).view(n, self.out_features)
         else:  # contiguous runs (batch 1, text only: every modality encoded at once) or mixed layouts
             plan = self._plan()
+            y = torch.empty(n, self.out_features, dtype=self.weight.dtype, device=x.device)
             self._rows(self._gather(x2, plan, runs, ids), plan, runs, y)
         if self.record:
             self.stats["tokens"] += n
@@ -207,7 +209,7 @@ class MemberLinear(nn.Module):
         return self.group.weight[self.start : self.end]
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
-        y = self.group(x)
+        y = self.group.forward(x)  # not group(x): nn.Module.__call__ costs as much as a small op at batch 1
         if self.start == 0 and self.end == self.group.out_features:
             return y
         return y[..., self.start : self.end]
