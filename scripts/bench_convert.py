@@ -1,7 +1,8 @@
 #!/usr/bin/env python
-"""Spike-V simulation cost: t_SNN(T) / (T * t_ANN) on the embedded encoder (target <= 2.0 at T = 8).
+"""Spike-V simulation cost: t_SNN(T) / (T * t_ANN) on the embedded encoder (target <= 1.5 at T = 8).
 
     python scripts/bench_convert.py [--timesteps 8] [--batch 8] [--repeats 7] [--threads 2] [--json]
+        [--set config.image_size=224 config.patch_size=16 ...]   # another tower shape (conf/model keys)
 
 Builds the embedded default tower (conf/model/tiny_siglip.yaml), calibrates it on the embedded photographs
 (conf/data/embedded.yaml, conf/calibration/default.yaml), then times in ONE process, interleaved so that load
@@ -29,11 +30,15 @@ from spikevla_cli.snn.converter import ConversionConfig, convert
 CONF = Path(__file__).resolve().parents[1] / "conf"
 
 
-def embedded_tower(n_eval: int) -> tuple[torch.nn.Module, list[dict], dict, DictConfig]:
-    """The embedded default tower (conf/model/tiny_siglip.yaml, seed 0), its calibration batches and a batch of
-    ``n_eval`` evaluation photographs as model inputs, as ``spikevla convert`` makes them; also the model config.
-    Shared with scripts/compare_product_modes.py."""
+def embedded_tower(
+    n_eval: int, overrides: list[str] | None = None
+) -> tuple[torch.nn.Module, list[dict], dict, DictConfig]:
+    """The embedded default tower (conf/model/tiny_siglip.yaml, seed 0; ``overrides``: dotlist changes of it),
+    its calibration batches and a batch of ``n_eval`` evaluation photographs as model inputs, as ``spikevla
+    convert`` makes them; also the model config. Shared with scripts/compare_product_modes.py."""
     model_cfg = OmegaConf.load(CONF / "model" / "tiny_siglip.yaml")
+    if overrides:
+        model_cfg = OmegaConf.merge(model_cfg, OmegaConf.from_dotlist(overrides))
     data_cfg = OmegaConf.load(CONF / "data" / "embedded.yaml")
     cal_cfg = OmegaConf.load(CONF / "calibration" / "default.yaml")
     ann = build_vision_model(model_cfg, seed=0)
@@ -54,12 +59,15 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=1, help="1: on shared cores OpenMP barriers dominate")
     ap.add_argument("--product-mode", default="telescoped", choices=["telescoped", "expand"])
     ap.add_argument("--default-malloc", action="store_true", help="skip keep_freed_memory() (glibc defaults)")
+    ap.add_argument(
+        "--set", nargs="+", default=[], metavar="KEY=VALUE", help="conf/model/tiny_siglip.yaml changes"
+    )
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     tuned = False if args.default_malloc else keep_freed_memory()  # as `spikevla convert` does
 
-    ann, batches, x, model_cfg = embedded_tower(args.batch)
+    ann, batches, x, model_cfg = embedded_tower(args.batch, args.set)
     cfg = ConversionConfig(timesteps=args.timesteps, product_mode=args.product_mode)
     t0 = time.perf_counter()
     snn = convert(ann, batches, cfg, progress=False)
@@ -82,13 +90,14 @@ def main() -> None:
     rows = [
         (
             "encoder",
-            f"{model_cfg.name} ({model_cfg.config.num_hidden_layers} blocks, hidden {model_cfg.config.hidden_size})",
+            f"{model_cfg.name} ({model_cfg.config.num_hidden_layers} blocks, hidden {model_cfg.config.hidden_size}, "
+            f"{model_cfg.config.image_size} px / patch {model_cfg.config.patch_size})",
         ),
         ("batch / T / threads", f"{args.batch} / {args.timesteps} / {args.threads}"),
         ("malloc keeps freed memory", str(tuned)),
         ("t_ANN (median, s)", f"{a:.4f}"),
         (f"t_SNN(T={args.timesteps}) (median, s)", f"{s:.4f}"),
-        ("ratio t_SNN / (T t_ANN)", f"{ratio:.3f}  (target <= 2.0)"),
+        ("ratio t_SNN / (T t_ANN)", f"{ratio:.3f}  (target <= 1.5)"),
         ("calibration + conversion (s)", f"{calib_s:.2f}"),
     ]
     width = max(len(k) for k, _ in rows)
@@ -96,7 +105,9 @@ def main() -> None:
         print(f"{k:<{width}}  {v}")
     if args.json:
         print(json.dumps({"ratio": ratio, "t_ann_s": a, "t_snn_s": s, "timesteps": args.timesteps,
-                          "batch": args.batch, "threads": args.threads, "calibration_s": calib_s, "malloc_tuned": tuned}))  # fmt: skip
+                          "batch": args.batch, "threads": args.threads, "calibration_s": calib_s, "malloc_tuned": tuned,
+                          "image_size": model_cfg.config.image_size, "hidden": model_cfg.config.hidden_size,
+                          "layers": model_cfg.config.num_hidden_layers}))  # fmt: skip
 
 
 if __name__ == "__main__":
