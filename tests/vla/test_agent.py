@@ -23,7 +23,7 @@ def test_closed_loop_encodes_each_frame_once_and_drains_the_queue(tiny_ckpt, mon
     agent = VLAAgent(str(tiny_ckpt))
     answers = iter(["The next action is move forward 75 cm.", "gibberish", "The next action is turn left 30 degrees.",
                     "The next action is stop."])  # fmt: skip
-    monkeypatch.setattr(agent.vla, "answer", lambda ids, visual: next(answers))
+    monkeypatch.setattr(agent.vla, "answer", lambda ids, visual, stop_bias=0.0: next(answers))
     agent.reset(_episode(1, "Walk out of the bedroom."))
     rng = np.random.default_rng(0)
     acts = [agent.act(_obs(rng)) for _ in range(7)]
