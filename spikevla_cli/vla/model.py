@@ -16,6 +16,7 @@ at the prompt's ``<image>`` sentinels.
 from __future__ import annotations
 
 import contextlib
+import functools
 import json
 import math
 from collections.abc import Iterator
@@ -213,6 +214,11 @@ class NavilaVLA(nn.Module):
             out.extend([IMAGE_ID] * self.tokens_per_frame if i == IMAGE_ID else [i])
         return out
 
+    @functools.cached_property
+    def stop_branch(self) -> tuple[list[int], int]:
+        """:func:`stop_branch` of this model's tokenizer (tokenized on first use)."""
+        return stop_branch(self.tokenizer)
+
     @torch.no_grad()
     def answer(self, ids: list[int], visual: torch.Tensor, stop_bias: float = 0.0) -> str:
         """Greedy decoding (NaVILA: temperature 0) of the answer for prompt ``ids`` and ``visual (F, T, D)``.
@@ -231,9 +237,7 @@ class NavilaVLA(nn.Module):
         extra = {"modality_mask": x == IMAGE_ID} if hasattr(self.llm, "spike_l_config") else {}
         out = self.llm(inputs_embeds=emb, use_cache=True, logits_to_keep=1, **extra)
         eos, new = self.tokenizer.eos_token_id, []
-        if stop_bias and "_stop_branch" not in self.__dict__:  # tokenized once per model
-            self.__dict__["_stop_branch"] = stop_branch(self.tokenizer)
-        prefix, stop_tok = self.__dict__["_stop_branch"] if stop_bias else ([], -1)
+        prefix, stop_tok = self.stop_branch if stop_bias else ([], -1)
         for _ in range(self.meta.max_new_tokens):
             logits = out.logits[0, -1]
             if stop_bias and new == prefix:
@@ -326,7 +330,7 @@ class NavilaVLA(nn.Module):
             except Exception as e:  # noqa: BLE001 - a file is data: any parse failure is this one-line error
                 why = str(e).splitlines()[0][:200] if str(e) else type(e).__name__
                 raise SpikevlaError(f"{key}={path}: cannot load {name}/ ({why})") from None
-        vision, llm = parts["vision"], parts["llm"]
+        vision, llm = _own_aligned(parts["vision"]), _own_aligned(parts["llm"])
         proj = MlpDownsampleProjector(meta.vision_hidden, meta.llm_hidden)
         try:
             proj.load_state_dict(load_file(root / "projector.safetensors"))
@@ -354,6 +358,23 @@ class NavilaVLA(nn.Module):
         except SpikevlaError as e:  # tokenizer vs LLM, image size vs tower: name the checkpoint
             raise SpikevlaError(f"{key}={path}: {e}") from None
         return model.to(device).eval()
+
+
+_ALIGN = 64  # bytes: torch's CPU allocator aligns every new tensor to this
+
+
+def _own_aligned(module: nn.Module) -> nn.Module:
+    """Give every CPU tensor of ``module`` that sits at an unaligned address its own aligned copy.
+
+    ``from_pretrained`` can leave weights as views into the safetensors file's buffer at its byte offsets
+    (33 of a tiny VLA's tensors were 8 or 56 bytes off). CPU matmul kernels take another summation order on
+    unaligned operands, so a reloaded model's logits differed from the same weights in memory by 3e-8 (seen on an
+    AMD EPYC): enough to flip a closed-loop argmax between runs of one checkpoint. Aligned tensors are untouched.
+    """
+    for t in [*module.parameters(), *module.buffers()]:
+        if t.device.type == "cpu" and t.data_ptr() % _ALIGN:
+            t.data = t.data.clone()
+    return module
 
 
 def stop_branch(tokenizer: PreTrainedTokenizerBase) -> tuple[list[int], int]:

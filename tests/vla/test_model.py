@@ -259,6 +259,7 @@ def test_stop_bias_moves_only_the_stop_decision() -> None:
     )
     shown = tok.decode([stop], skip_special_tokens=True)
     torch.manual_seed(1)
+    kept = 0
     for _ in range(4):
         vis = vla.encode_frames(torch.randint(0, 255, (TINY["frames"], 32, 32, 3), dtype=torch.uint8))
         plain = vla.answer(ids, vis)
@@ -267,3 +268,15 @@ def test_stop_bias_moves_only_the_stop_decision() -> None:
         assert not vla.answer(ids, vis, stop_bias=-1e4).startswith(shown)  # never takes it
         if not plain.startswith(shown):  # a bias against stop leaves a non-stop answer as it was
             assert vla.answer(ids, vis, stop_bias=-3.0) == plain
+            kept += 1
+    assert kept > 0  # the last property was exercised
+
+
+def test_loaded_weights_are_aligned_and_give_the_in_memory_logits(tiny_vla, tiny_ckpt) -> None:
+    """from_pretrained may leave tensors at unaligned offsets of the file buffer, where CPU matmuls round
+    differently: every loaded tensor is 64-byte aligned, and the reloaded LLM's logits equal the original's."""
+    again = NavilaVLA.from_pretrained(tiny_ckpt)
+    assert all(t.data_ptr() % 64 == 0 for t in [*again.parameters(), *again.buffers()])
+    x = torch.randn(1, 9, tiny_vla.llm.config.hidden_size)
+    with torch.no_grad():
+        assert torch.equal(again.llm(inputs_embeds=x).logits, tiny_vla.llm(inputs_embeds=x).logits)

@@ -164,10 +164,9 @@ def test_convert_saves_reloads_and_answers_identically(tiny_vla, tmp_path) -> No
     again = sp.load_converted(out)
     assert isinstance(again.vision, sp.SpikingTower) and hasattr(again.llm, "spike_l_config")
     probe = smp[2]
-    # every parameter and buffer reloads bit-identical (and the visual tokens below are); the logits agreed bit for
-    # bit on earlier machines, here (an AMD EPYC, 2026-12-17) they differ by 3e-8 -- cause not pinned down, so the
-    # test holds them to float rounding and the answers to exact equality
-    torch.testing.assert_close(first_logits(again, probe), first_logits(snn, probe), rtol=0, atol=1e-6)
+    assert torch.equal(
+        first_logits(again, probe), first_logits(snn, probe)
+    )  # needs aligned weights (_own_aligned)
     visual = [v.encode_frames(probe["frames"]) for v in (snn, again)]
     assert torch.equal(*visual)
     assert snn.answer(probe["ids"], visual[0]) == again.answer(probe["ids"], visual[1])
