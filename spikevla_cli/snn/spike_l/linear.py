@@ -15,14 +15,21 @@ output: those two are dense and counted as MACs. Shape: input (..., C) -> output
 Operation counts (recorded inside :func:`spikevla_cli.snn.spike_l.stats.recording`): a multi-level spike of
 level s drives popcount(s) shifted accumulates at each of the O outputs it reaches (shift-add; level 0 is no
 event). For power-of-two levels this is the one-SOP-per-graded-spike rule of Spike-V.
+
+Two encoders make the spike tokens, tested equal bit for bit: on CPU a compiled loop (kernel.py; each
+modality's rows in its own exact layout, one call per unit), elsewhere (CUDA) torch ops on one padded layout
+that every modality shares (plan.py). Either way the weight multiply is a torch matmul over the step columns.
 """
 
 from __future__ import annotations
 
+from functools import lru_cache
+
+import numpy as np
 import torch
 from torch import nn
 
-from spikevla_cli.snn.spike_l import modality
+from spikevla_cli.snn.spike_l import kernel, modality
 from spikevla_cli.snn.spike_l.plan import Plan, build_plan, encode
 
 CHUNK_ELEMENTS = (
@@ -55,7 +62,11 @@ class SpikeLinear(nn.Module):
         members: ((name, start, end), ...) output slices of the original Linears.
         merged_steps, merge_window, alpha, beta: T', L and the neuron constants.
         record: collect operation counts while True (stats.recording sets it).
+        encoder: "auto" (the compiled loop of kernel.py for CPU tensors, the torch ops elsewhere) or "torch"
+            (the torch ops everywhere: the reference the compiled loop is tested against).
     """
+
+    encoder = "auto"
 
     def __init__(
         self,
@@ -78,6 +89,7 @@ class SpikeLinear(nn.Module):
         self.record = False
         self._levels = torch.tensor(float(self.merge_window))  # L as a 0-dim tensor: one op for L / range
         self._plans: dict[int | None, Plan] = {}  # column layouts and weight stacks (simulation cache)
+        self._kernel_layout: kernel.Layout | None = None  # the modalities' layouts as arrays for kernel.py
         self._cache: tuple | None = None
         self.reset_stats()
 
@@ -122,13 +134,49 @@ class SpikeLinear(nn.Module):
 
     def _count(self, s: torch.Tensor, n: int) -> None:
         """Add the counts of spike tokens ``s`` (levels 0..L) of n tokens: one histogram gives all of them."""
-        hist = level_histogram(s, self.merge_window)
+        self._add_counts(level_histogram(s, self.merge_window), s.numel(), n)
+
+    def _add_counts(self, hist: list[int], slots: int, branch_rows: int) -> None:
+        """Counts from a level histogram of ``slots`` spike slots; ``branch_rows`` = tokens x branches encoded."""
         st = self.stats
-        st["slots"] += s.numel()
-        st["events"] += s.numel() - hist[0]
+        st["slots"] += slots
+        st["events"] += slots - hist[0]
         st["fine_spikes"] += sum(v * count for v, count in enumerate(hist))
         st["sops"] += _set_bits(hist) * self.out_features
-        st["extra_macs"] += 2 * n * self.out_features  # V_th/T_b scaling and z_b * rowsum per output
+        st["extra_macs"] += (
+            2 * branch_rows * self.out_features
+        )  # V_th/T_b scaling and z_b * rowsum per output
+
+    def _compiled(self, x2: torch.Tensor, runs: list[tuple[int, int, int]]) -> torch.Tensor:
+        """All rows through the compiled encoder (kernel.py) in one call, each modality in its own exact layout,
+        then one matmul per modality: (n, C) -> (n, O)."""
+        n = x2.shape[0]
+        order, parts = _row_order(tuple(runs), modality.NUM_MODALITIES)
+        lay = self._layout()
+        hist = np.zeros(self.merge_window + 1, dtype=np.int64) if self.record else None
+        enc = kernel.encode_rows(x2.float().contiguous(), order, lay, hist)
+        y = torch.empty(n, self.out_features, dtype=self.weight.dtype, device=x2.device)
+        for m, r0, r1, span, idx in parts:
+            inp = enc[r0:r1, : lay.columns[m]]
+            if span is not None:
+                self._matmul(inp, self._plan(m), 0, out=y[span[0] : span[1]])
+            else:
+                part = torch.empty(r1 - r0, self.out_features, dtype=y.dtype)
+                y.index_copy_(0, idx, self._matmul(inp, self._plan(m), 0, out=part))
+        if hist is not None:
+            slots = sum((r1 - r0) * lay.slots[m] for m, r0, r1, _, _ in parts)
+            branch_rows = sum((r1 - r0) * int(lay.shape[m, 0]) for m, r0, r1, _, _ in parts)
+            self._add_counts(hist.tolist(), slots, branch_rows)
+        return y
+
+    def _layout(self) -> kernel.Layout:
+        """Every modality's own layout as arrays for the compiled loop (built on first use)."""
+        if self._kernel_layout is None:
+            plans = [self._plan(m) for m in range(self.salient.shape[0])]
+            self._kernel_layout = kernel.Layout(
+                [(p.gathers[0], p.widths, p.steps) for p in plans], self.merge_window
+            )
+        return self._kernel_layout
 
     def _gather(self, x2: torch.Tensor, plan: Plan, runs: list, ids: torch.Tensor | None) -> torch.Tensor:
         """Rows (n, C) -> (n, branches, width): each row's modality channels in the shared layout."""
@@ -169,7 +217,9 @@ class SpikeLinear(nn.Module):
             ids, runs, per_seq = modality.layout(batch, tokens, x.device)
         else:
             ids, runs, per_seq = None, [(0, n, modality.TEXT)], None
-        if len(runs) > modality.NUM_MODALITIES and per_seq is not None:
+        if self.encoder == "auto" and x.device.type == "cpu" and kernel.available():
+            y = self._compiled(x2, runs)
+        elif len(runs) > modality.NUM_MODALITIES and per_seq is not None:
             # every sequence has the same [visual, text] layout: each token range over the batch is one block of
             # one modality, gathered straight from the (batch, tokens, C) view (no row copy), encoded and
             # multiplied on its own (enough rows to amortise the ops); the blocks' outputs are concatenated
@@ -194,6 +244,19 @@ class SpikeLinear(nn.Module):
     def clear(self) -> None:
         """Drop the shared-input cache (after each forward of the whole model)."""
         self.__dict__["_cache"] = None
+
+
+@lru_cache(maxsize=64)
+def _row_order(runs: tuple[tuple[int, int, int], ...], n_mod: int) -> tuple[np.ndarray, list[tuple]]:
+    """The rows of ``runs`` grouped by modality, for kernel.encode_rows: ``order`` = [starts (n_mod + 1), rows], and
+    per modality present (m, first, end position in that order, (start, end) rows if one run else None, rows)."""
+    groups = [[(a, b) for a, b, mm in runs if mm == m] for m in range(n_mod)]
+    rows = [np.concatenate([np.arange(a, b, dtype=np.int64) for a, b in g]) if g else np.zeros(0, np.int64)
+            for g in groups]  # fmt: skip
+    starts = np.cumsum([0] + [r.shape[0] for r in rows])
+    parts = [(m, int(starts[m]), int(starts[m + 1]), groups[m][0] if len(groups[m]) == 1 else None,
+              torch.from_numpy(rows[m])) for m in range(n_mod) if groups[m]]  # fmt: skip
+    return np.concatenate([starts.astype(np.int64), *rows]), parts
 
 
 class MemberLinear(nn.Module):

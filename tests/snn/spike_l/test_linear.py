@@ -1,5 +1,6 @@
 """The spiking Linear: per-branch zero point, per-modality channel sets, popcount SOPs."""
 
+import pytest
 import torch
 
 from spikevla_cli.snn.spike_l import modality
@@ -17,8 +18,10 @@ def _unit(c=16, o=6, salient=None, tm=2, L=4, seed=0):
     return SpikeLinear(w, b, salient, (("lin", 0, o),), tm, L), w, b
 
 
-def test_output_is_decoded_branches_times_their_own_weight_columns():
+@pytest.mark.parametrize("encoder", ["auto", "torch"])
+def test_output_is_decoded_branches_times_their_own_weight_columns(encoder):
     unit, w, b = _unit()
+    unit.encoder = encoder
     x = torch.randn(1, 5, 16) * 2 + 1.0  # positive offset: the zero point matters
     y = unit(x)[0]
     ref = b.clone().expand(5, -1).clone()
@@ -96,7 +99,10 @@ def _reference(x, w, b, salient, ids, tm, L):
     return torch.stack(ys), slots, events
 
 
-def test_modalities_with_different_branch_sizes_share_one_padded_layout():
+@pytest.mark.parametrize(
+    "encoder", ["auto", "torch"]
+)  # the compiled CPU loop and the torch ops (CUDA's path)
+def test_modalities_with_different_branch_sizes_share_one_padded_layout(encoder):
     """Visual tokens with 7 salient channels, text with 3 (or none): padding changes neither outputs nor counts."""
     c, o, tm, L = 16, 5, 2, 4
     for text_salient in (3, 0):
@@ -104,6 +110,7 @@ def test_modalities_with_different_branch_sizes_share_one_padded_layout():
         salient[modality.TEXT, :text_salient] = True
         salient[modality.VISUAL, 4:11] = True
         unit, w, b = _unit(c=c, o=o, salient=salient, tm=tm, L=L, seed=text_salient)
+        unit.encoder = encoder
         x = torch.randn(1, 10, c) * 2 + 1.0
         mask = torch.zeros(1, 10, dtype=torch.bool)
         mask[:, :4] = True
@@ -115,7 +122,8 @@ def test_modalities_with_different_branch_sizes_share_one_padded_layout():
         assert unit.stats["slots"] == slots and unit.stats["events"] == events
 
 
-def test_mixed_layouts_and_row_chunks_give_the_same_rows(monkeypatch):
+@pytest.mark.parametrize("encoder", ["auto", "torch"])
+def test_mixed_layouts_and_row_chunks_give_the_same_rows(monkeypatch, encoder):
     """Sequences with different visual/text layouts (per-row gather), and inputs split into row chunks."""
     import spikevla_cli.snn.spike_l.linear as lin
 
@@ -124,6 +132,7 @@ def test_mixed_layouts_and_row_chunks_give_the_same_rows(monkeypatch):
     salient[modality.TEXT, :2] = True
     salient[modality.VISUAL, 5:10] = True
     unit, w, b = _unit(c=c, salient=salient, tm=tm, L=L)
+    unit.encoder = encoder
     x = torch.randn(3, 6, c)
     same = torch.zeros(3, 6, dtype=torch.bool)
     same[:, :2] = True  # every sequence [visual, text]: token ranges, each modality on its own exact plan
