@@ -25,6 +25,7 @@ from collections.abc import Callable
 import torch
 from torch import nn
 
+from spikevla_cli.snn import fused
 from spikevla_cli.snn import timecode as tc
 from spikevla_cli.snn.guard import inside_unit
 
@@ -61,6 +62,8 @@ def mt_spike_train(s: torch.Tensor, theta: torch.Tensor, num_levels: int) -> tor
     s = s.float()
     steps = s.shape[0] - 1
     theta = theta.float()
+    if fused.usable(s, theta) and theta.dim() <= s.dim() - 1:  # the same ops compiled (fused.py)
+        return fused.mt_spike_train(s, theta, num_levels)
     inv = 1.0 / (FIRE_FRACTION * theta)
     out = torch.empty_like(s)
     out[0].zero_()

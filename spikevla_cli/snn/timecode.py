@@ -21,6 +21,8 @@ from dataclasses import dataclass
 
 import torch
 
+from spikevla_cli.snn import fused
+
 
 @dataclass
 class TimeContext:
@@ -75,8 +77,11 @@ def running_means(s: torch.Tensor) -> torch.Tensor:
     """Decoded values c[0..T] of a wire s of shape (T+1, B, ...): c[0] = s[0], c[t] = c[t-1] + (s[t]-s[0])/t.
 
     Returns (T+1, B, ...). Computed slot by slot: two ops per step on one slot, which stays in cache, are
-    cheaper on CPU than whole-sequence passes (and torch.cumsum over a leading dim is strided).
+    cheaper on CPU than whole-sequence passes (and torch.cumsum over a leading dim is strided). On CPU the
+    compiled loop of fused.py does the same ops in one pass per step.
     """
+    if fused.usable(s):
+        return fused.running_means(s)
     c = torch.empty_like(s)
     c[0] = s[0]
     for t in range(1, s.shape[0]):
@@ -94,6 +99,8 @@ def encode_from_means(c: torch.Tensor, bias: torch.Tensor | None = None) -> torc
     """
     c0 = c[0] if bias is None else bias
     rest = c[1:] if bias is None else c
+    if fused.usable(c0, rest):
+        return fused.encode_from_means(c0, rest)
     out = torch.empty((rest.shape[0] + 1, *rest.shape[1:]), dtype=c.dtype, device=c.device)
     out[0] = c0
     for i in range(rest.shape[0]):

@@ -1,0 +1,146 @@
+"""Compiled CPU loops (numba) for the elementwise time recurrences of the spiking units, and the lazy compiler.
+
+The differential code runs T steps of a few elementwise ops per unit: the MT neuron ~7 ops per step, the
+running means and their inverse 2 per step (timecode.py, neuron.py). In torch each op is a pass over a whole
+slot, so a neuron reads and writes its wire ~7T times; the loops here keep each element's state in registers
+and pass over the wire once. Each repeats its torch twin op for op in float32, so the numbers are the same bit
+for bit (tests/snn/test_fused.py checks it); the torch code stays the reference and runs wherever these do not
+(CUDA, other dtypes, an install without numba). Single-threaded, like the benches' one torch thread.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+from collections.abc import Callable
+
+import numpy as np
+import torch
+
+_HAS_NUMBA = importlib.util.find_spec("numba") is not None  # a dependency; without it the torch code runs
+_compiled: dict[Callable, Callable] = {}
+
+
+def available() -> bool:
+    """True where the compiled loops can run (numba importable)."""
+    return _HAS_NUMBA
+
+
+def compiled(fn: Callable) -> Callable:
+    """``fn`` compiled by numba on first use (importing numba costs ~0.5 s that commands without a spiking
+    model should not pay; compiling ~1-2 s once per loop, then numba's on-disk cache loads it)."""
+    if fn not in _compiled:
+        import numba
+
+        _compiled[fn] = numba.njit(cache=True, nogil=True)(fn)
+    return _compiled[fn]
+
+
+def usable(*tensors: torch.Tensor) -> bool:
+    """The compiled loops take contiguous float32 CPU tensors."""
+    return _HAS_NUMBA and all(
+        t.device.type == "cpu" and t.dtype == torch.float32 and t.is_contiguous() for t in tensors
+    )
+
+
+def _mt_train(
+    s: np.ndarray, th: np.ndarray, levels_floor: float, out: np.ndarray
+) -> None:  # pragma: no cover
+    """neuron.mt_spike_train on s (T+1, n) -> out (T+1, n), thresholds th (n,) per element. Compiled; each step
+    is a few branch-free passes over one slot (they vectorise), the MT level taken from the float's sign and
+    exponent bits through an int32 view, as the torch code does."""
+    steps = s.shape[0] - 1
+    n = s.shape[1]
+    lam = np.float32(levels_floor * (1.0 - 2.0**-20))
+    gain = np.float32(1.0 / 0.75)
+    zero, one = np.float32(0.0), np.float32(1.0)
+    inv = np.empty(n, np.float32)
+    s0inv = np.empty(n, np.float32)
+    v = np.zeros(n, np.float32)  # membrane after reset, in units of 0.75 theta
+    u = np.empty(n, np.float32)
+    for e in range(n):
+        inv[e] = one / (np.float32(0.75) * th[e])
+        s0inv[e] = s[0, e] * inv[e]
+        out[0, e] = zero
+    bits = out.view(np.int32)
+    mask = np.int32(-8388608)  # sign + exponent bits (neuron._SIGN_EXP_MASK)
+    for step in range(1, steps + 1):
+        row, brow, srow = out[step], bits[step], s[step]
+        if step == 1:
+            for e in range(n):
+                u[e] = srow[e] * inv[e]
+        else:
+            mult = np.float32(step / (step - 1))
+            for e in range(n):
+                x = v[e] * mult
+                x = x - s0inv[e]
+                u[e] = x + srow[e] * inv[e]
+        for e in range(n):  # hardshrink
+            row[e] = u[e] if abs(u[e]) > lam else zero
+        for e in range(n):
+            brow[e] = brow[e] & mask
+        for e in range(n):
+            z = min(max(row[e], -one), one)
+            v[e] = u[e] - gain * z
+            row[e] = z * th[e]
+
+
+def mt_spike_train(s: torch.Tensor, theta: torch.Tensor, num_levels: int) -> torch.Tensor:
+    """The MT neuron's output wire for s (T+1, B, ...) float32 contiguous and thresholds ``theta``
+    broadcastable to one slot: what neuron.mt_spike_train returns."""
+    th = theta.float().expand(s.shape[1:]).contiguous()
+    out = torch.empty_like(s)
+    compiled(_mt_train)(s.view(s.shape[0], -1).numpy(), th.view(-1).numpy(), 2.0 ** -(num_levels - 1),
+                        out.view(s.shape[0], -1).numpy())  # fmt: skip
+    return out
+
+
+def _means(s: np.ndarray, c: np.ndarray) -> None:  # pragma: no cover - compiled
+    """timecode.running_means: c[0] = s[0], c[t] = c[t-1] + s[t] / t - s[0] / t, in that order.
+
+    torch's add(x, y, alpha) is one fused multiply-add. A float32 product is exact in float64, so the float64
+    sum rounded to float32 is that fma's result (a double rounding could differ, at odds of ~2^-29).
+    """
+    n = s.shape[1]
+    acc = np.empty(n, np.float32)
+    s0 = s[0]
+    for e in range(n):
+        acc[e] = s0[e]
+        c[0, e] = s0[e]
+    for t in range(1, s.shape[0]):
+        a = np.float64(np.float32(1.0 / t))
+        b = np.float64(np.float32(-1.0 / t))
+        st, ct = s[t], c[t]
+        for e in range(n):
+            x = np.float32(np.float64(acc[e]) + a * np.float64(st[e]))
+            y = np.float32(np.float64(x) + b * np.float64(s0[e]))
+            acc[e] = y
+            ct[e] = y
+
+
+def running_means(s: torch.Tensor) -> torch.Tensor:
+    c = torch.empty_like(s)
+    compiled(_means)(s.view(s.shape[0], -1).numpy(), c.view(s.shape[0], -1).numpy())
+    return c
+
+
+def _encode(c0: np.ndarray, rest: np.ndarray, out: np.ndarray) -> None:  # pragma: no cover - compiled
+    """timecode.encode_from_means: out[0] = c0, out[t] = c0 + t c[t] - t c[t-1] (c[0] = c0), in that order
+    (fused multiply-adds as in :func:`_means`)."""
+    n = c0.shape[0]
+    for e in range(n):
+        out[0, e] = c0[e]
+    for i in range(rest.shape[0]):
+        t = np.float64(i + 1)
+        prev = c0 if i == 0 else rest[i - 1]
+        r, o = rest[i], out[i + 1]
+        for e in range(n):
+            x = np.float32(np.float64(c0[e]) + t * np.float64(r[e]))
+            o[e] = np.float32(np.float64(x) - t * np.float64(prev[e]))
+
+
+def encode_from_means(c0: torch.Tensor, rest: torch.Tensor) -> torch.Tensor:
+    """Wire (T+1, ...) from the bias slot c0 and the running means rest = c[1..T] (timecode.encode_from_means)."""
+    out = torch.empty((rest.shape[0] + 1, *rest.shape[1:]), dtype=rest.dtype)
+    compiled(_encode)(c0.reshape(-1).numpy(), rest.view(rest.shape[0], -1).numpy(),
+                      out.view(out.shape[0], -1).numpy())  # fmt: skip
+    return out
