@@ -3,6 +3,7 @@
 
     python scripts/bench_convert.py [--timesteps 8] [--batch 8] [--repeats 7] [--threads 2] [--json]
         [--set config.image_size=224 config.patch_size=16 ...]   # another tower shape (conf/model keys)
+        [--profile]   # also where one spiking forward's time goes, by unit kind (forward hooks)
 
 Builds the embedded default tower (conf/model/tiny_siglip.yaml), calibrates it on the embedded photographs
 (conf/data/embedded.yaml, conf/calibration/default.yaml), then times in ONE process, interleaved so that load
@@ -26,6 +27,9 @@ from spikevla_cli.models import images
 from spikevla_cli.models.vision import build_vision_model, image_size_of, model_inputs
 from spikevla_cli.snn.alloc import keep_freed_memory
 from spikevla_cli.snn.converter import ConversionConfig, convert
+from spikevla_cli.snn.graded import GradedUnit
+from spikevla_cli.snn.layers import SpikingLinear, SpikingMatMul
+from spikevla_cli.snn.neuron import DiffNeuron
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
 
@@ -51,6 +55,49 @@ def embedded_tower(
     return ann, batches, model_inputs(ann, ev), model_cfg
 
 
+def profile_shares(snn: torch.nn.Module, x: dict) -> dict[str, float]:
+    """Seconds by unit kind in one spiking forward (forward hooks; each kind without the units inside it):
+    ``neurons``, ``linears`` (the dense layers on spikes), ``products`` (q k^T and attn v on running means),
+    ``graded:<F>`` F itself on all T+1 running means, ``graded:code`` the graded units' running means and
+    re-encoding, ``other`` (residual adds, reshapes, embeddings), ``total``."""
+    spent: dict[str, float] = {}
+    stack: list[list[float]] = []  # [start, time spent in hooked units inside]
+    handles = []
+
+    def pre(m: torch.nn.Module, *_: object) -> None:
+        stack.append([time.perf_counter(), 0.0])
+
+    def post(name: str):  # noqa: ANN202
+        def hook(m: torch.nn.Module, *_: object) -> None:
+            start, inner = stack.pop()
+            incl = time.perf_counter() - start
+            spent[name] = spent.get(name, 0.0) + incl - inner
+            if stack:
+                stack[-1][1] += incl
+
+        return hook
+
+    kinds = ((DiffNeuron, "neurons"), (SpikingLinear, "linears"), (SpikingMatMul, "products"),
+             (GradedUnit, "graded:code"))  # fmt: skip
+    for m in snn.modules():
+        name = next((k for cls, k in kinds if isinstance(m, cls)), None)
+        if name is None:
+            continue
+        handles += [m.register_forward_pre_hook(pre), m.register_forward_hook(post(name))]
+        if isinstance(m, GradedUnit):  # F itself, inside the unit
+            f = f"graded:{type(m.fn).__name__}"
+            handles += [m.fn.register_forward_pre_hook(pre), m.fn.register_forward_hook(post(f))]
+    t0 = time.perf_counter()
+    with torch.no_grad():
+        snn(**x)
+    total = time.perf_counter() - t0
+    for h in handles:
+        h.remove()
+    spent["other"] = total - sum(spent.values())
+    spent["total"] = total
+    return spent
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--timesteps", type=int, default=8)
@@ -62,6 +109,7 @@ def main() -> None:
     ap.add_argument(
         "--set", nargs="+", default=[], metavar="KEY=VALUE", help="conf/model/tiny_siglip.yaml changes"
     )
+    ap.add_argument("--profile", action="store_true", help="time one spiking forward by unit kind")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
@@ -100,6 +148,12 @@ def main() -> None:
         ("ratio t_SNN / (T t_ANN)", f"{ratio:.3f}  (target <= 1.5)"),
         ("calibration + conversion (s)", f"{calib_s:.2f}"),
     ]
+    if args.profile:
+        shares = profile_shares(snn, x)
+        for k, v in sorted(shares.items(), key=lambda kv: -kv[1]):
+            if k != "total":
+                rows.append((f"  profile: {k}", f"{v:.3f} s  {100 * v / shares['total']:.0f} %"))
+        rows.append(("  profile: one hooked forward (s)", f"{shares['total']:.3f}"))
     width = max(len(k) for k, _ in rows)
     for k, v in rows:
         print(f"{k:<{width}}  {v}")

@@ -36,52 +36,57 @@ def compiled(fn: Callable) -> Callable:
 
 
 def usable(*tensors: torch.Tensor) -> bool:
-    """The compiled loops take contiguous float32 CPU tensors."""
+    """The compiled loops take contiguous float32 CPU tensors outside autograd (no gradient flows through them)."""
     return _HAS_NUMBA and all(
-        t.device.type == "cpu" and t.dtype == torch.float32 and t.is_contiguous() for t in tensors
+        t.device.type == "cpu" and t.dtype == torch.float32 and t.is_contiguous() and not t.requires_grad
+        for t in tensors
     )
 
 
 def _mt_train(
     s: np.ndarray, th: np.ndarray, levels_floor: float, out: np.ndarray
 ) -> None:  # pragma: no cover
-    """neuron.mt_spike_train on s (T+1, n) -> out (T+1, n), thresholds th (n,) per element. Compiled; each step
-    is a few branch-free passes over one slot (they vectorise), the MT level taken from the float's sign and
-    exponent bits through an int32 view, as the torch code does."""
+    """neuron.mt_spike_train on s (T+1, n) -> out (T+1, n), thresholds th (n,) per element. Compiled; the
+    elements go in chunks whose state (membrane, 1 / (0.75 theta), ...) stays in cache over the T steps, and
+    each step is a few branch-free passes over the chunk (they vectorise), the MT level taken from the float's
+    sign and exponent bits through an int32 view, as the torch code does."""
     steps = s.shape[0] - 1
     n = s.shape[1]
     lam = np.float32(levels_floor * (1.0 - 2.0**-20))
     gain = np.float32(1.0 / 0.75)
     zero, one = np.float32(0.0), np.float32(1.0)
-    inv = np.empty(n, np.float32)
-    s0inv = np.empty(n, np.float32)
-    v = np.zeros(n, np.float32)  # membrane after reset, in units of 0.75 theta
-    u = np.empty(n, np.float32)
-    for e in range(n):
-        inv[e] = one / (np.float32(0.75) * th[e])
-        s0inv[e] = s[0, e] * inv[e]
-        out[0, e] = zero
+    chunk = 4096
+    inv = np.empty(chunk, np.float32)
+    s0inv = np.empty(chunk, np.float32)
+    v = np.empty(chunk, np.float32)  # membrane after reset, in units of 0.75 theta
+    u = np.empty(chunk, np.float32)
     bits = out.view(np.int32)
     mask = np.int32(-8388608)  # sign + exponent bits (neuron._SIGN_EXP_MASK)
-    for step in range(1, steps + 1):
-        row, brow, srow = out[step], bits[step], s[step]
-        if step == 1:
-            for e in range(n):
-                u[e] = srow[e] * inv[e]
-        else:
-            mult = np.float32(step / (step - 1))
-            for e in range(n):
-                x = v[e] * mult
-                x = x - s0inv[e]
-                u[e] = x + srow[e] * inv[e]
-        for e in range(n):  # hardshrink
-            row[e] = u[e] if abs(u[e]) > lam else zero
-        for e in range(n):
-            brow[e] = brow[e] & mask
-        for e in range(n):
-            z = min(max(row[e], -one), one)
-            v[e] = u[e] - gain * z
-            row[e] = z * th[e]
+    for c0 in range(0, n, chunk):
+        m = min(chunk, n - c0)
+        for k in range(m):
+            inv[k] = one / (np.float32(0.75) * th[c0 + k])
+            s0inv[k] = s[0, c0 + k] * inv[k]
+            out[0, c0 + k] = zero
+        for step in range(1, steps + 1):
+            row, brow, srow = out[step, c0 : c0 + m], bits[step, c0 : c0 + m], s[step, c0 : c0 + m]
+            if step == 1:
+                for k in range(m):
+                    u[k] = srow[k] * inv[k]
+            else:
+                mult = np.float32(step / (step - 1))
+                for k in range(m):
+                    x = v[k] * mult
+                    x = x - s0inv[k]
+                    u[k] = x + srow[k] * inv[k]
+            for k in range(m):  # hardshrink
+                row[k] = u[k] if abs(u[k]) > lam else zero
+            for k in range(m):
+                brow[k] = brow[k] & mask
+            for k in range(m):
+                z = min(max(row[k], -one), one)
+                v[k] = u[k] - gain * z
+                row[k] = z * th[c0 + k]
 
 
 def mt_spike_train(s: torch.Tensor, theta: torch.Tensor, num_levels: int) -> torch.Tensor:

@@ -48,3 +48,4 @@ def test_other_tensors_take_the_torch_code():
     assert not fused.usable(x.double())
     assert not fused.usable(x.t())  # not contiguous
     assert not fused.usable(x.to(torch.bfloat16))
+    assert not fused.usable(torch.randn(2, 3, requires_grad=True))  # numpy cannot carry a gradient
