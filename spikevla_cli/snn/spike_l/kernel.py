@@ -9,41 +9,23 @@ columns, as in the torch path: the spike tokens still hit the weights step by st
 Why a compiled loop: at the embedded VLA's size (width 128, 45 tokens) the torch encoder is ~25 small ops per
 unit of ~5-10 us dispatch each, several times the unit's matmul; one loop over the row's channels does the same
 arithmetic in a few microseconds. The arithmetic follows the torch path op for op in float32 (x - z, times
-L / range, times j, plus 1/2, floor); torch may fuse a multiply-add where this loop rounds twice, so a spike
-level can differ by one where j u + 1/2 lands within an ulp of an integer (tests/snn/spike_l/test_kernel.py).
-Single-threaded (torch's intra-op threads do not apply): used for CPU tensors only, the torch path elsewhere.
+L / range, times j, plus 1/2, floor), so the spike tokens are the same bit for bit
+(tests/snn/spike_l/test_kernel.py). Single-threaded (torch's intra-op threads do not apply): used for CPU tensors
+only, the torch path elsewhere.
 """
 
 from __future__ import annotations
 
-import importlib.util
-from collections.abc import Callable
-
 import numpy as np
 import torch
 
+from spikevla_cli.snn import fused
 from spikevla_cli.snn.spike_l.neuron import _EPS, INITIAL_POTENTIAL
-
-_HAS_NUMBA = (
-    importlib.util.find_spec("numba") is not None
-)  # a dependency; an install without it runs torch ops
-_compiled: Callable | None = None
 
 
 def available() -> bool:
     """True where the compiled encoder can run (numba importable)."""
-    return _HAS_NUMBA
-
-
-def _kernel() -> Callable:
-    """The compiled loop, built on first use: importing numba costs ~0.5 s, which commands that never run a
-    spiking LLM should not pay; compiling costs ~2 s once, then numba's on-disk cache loads it."""
-    global _compiled
-    if _compiled is None:
-        import numba
-
-        _compiled = numba.njit(cache=True, nogil=True)(_encode_rows)
-    return _compiled
+    return fused.available()
 
 
 def _encode_rows(  # pragma: no cover - compiled; its results are tested against the torch encoder
@@ -155,7 +137,7 @@ def encode_rows(x2: torch.Tensor, order: np.ndarray, layout: Layout, hist: np.nd
     :func:`_encode_rows`); ``hist`` (L+1,) int64, if given, gains the count of every spike level written."""
     out = torch.empty(x2.shape[0], max(layout.columns), dtype=torch.float32)
     record = hist is not None
-    _kernel()(x2.numpy(), order, layout.shape, layout.gather, layout.levels, out.numpy(),
+    fused.compiled(_encode_rows)(x2.numpy(), order, layout.shape, layout.gather, layout.levels, out.numpy(),
                  hist if record else _NO_HIST, record)  # fmt: skip
     return out
 
