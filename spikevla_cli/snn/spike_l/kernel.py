@@ -108,27 +108,31 @@ def _encode_rows(  # pragma: no cover - compiled; its results are tested against
 
 
 class Layout:
-    """The modalities' own layouts of one unit as arrays for the compiled loop (built once per unit).
+    """Every modality's own layout of one unit as arrays for the compiled loop, from its salient masks (M, C).
 
-    ``plans[m]`` = (gather (branches * width) with each branch padded to ``width``, widths, steps), as plan.py
-    builds a modality's own plan.
+    The same layout as plan.build_plan gives a modality on its own: the rest branch (1 step), then the salient
+    branch (T' steps), each with its channels in ascending order, a branch the modality does not have left out.
+    Built from the masks alone, so a modality that never occurs costs no weight stack.
     """
 
-    def __init__(self, plans: list[tuple[torch.Tensor, list[int], list[int]]], merge_window: int) -> None:
-        g_max = max(sum(w) for _, w, _ in plans)
-        self.shape = np.zeros((len(plans), 5), dtype=np.int64)
-        self.gather = np.zeros((len(plans), g_max), dtype=np.int64)
+    def __init__(self, salient: torch.Tensor, merged_steps: int, merge_window: int) -> None:
+        n_mod, c = salient.shape
+        self.shape = np.zeros((n_mod, 5), dtype=np.int64)
+        self.gather = np.zeros((n_mod, c), dtype=np.int64)
         self.columns, self.slots = [], []
-        for m, (gather, widths, steps) in enumerate(plans):
-            width = gather.numel() // len(widths)
-            g = gather.view(len(widths), width)
-            cols = torch.cat([g[b, :w] for b, w in enumerate(widths)]).cpu().numpy()
+        for m in range(n_mod):
+            branches = [
+                (torch.nonzero(mask).flatten(), t)
+                for mask, t in ((~salient[m], 1), (salient[m], merged_steps))
+            ]
+            branches = [(idx, t) for idx, t in branches if idx.numel()]
+            cols = torch.cat([idx for idx, _ in branches]).cpu().numpy()
             self.gather[m, : cols.shape[0]] = cols
-            self.shape[m, 0] = len(widths)
-            for b, (w, t) in enumerate(zip(widths, steps, strict=True)):
-                self.shape[m, 1 + 2 * b], self.shape[m, 2 + 2 * b] = w, t
-            self.slots.append(sum(w * t for w, t in zip(widths, steps, strict=True)))
-            self.columns.append(self.slots[-1] + len(widths))
+            self.shape[m, 0] = len(branches)
+            for b, (idx, t) in enumerate(branches):
+                self.shape[m, 1 + 2 * b], self.shape[m, 2 + 2 * b] = idx.numel(), t
+            self.slots.append(sum(idx.numel() * t for idx, t in branches))
+            self.columns.append(self.slots[-1] + len(branches))
         self.levels = float(merge_window)
 
 

@@ -143,9 +143,8 @@ class SpikeLinear(nn.Module):
         st["events"] += slots - hist[0]
         st["fine_spikes"] += sum(v * count for v, count in enumerate(hist))
         st["sops"] += _set_bits(hist) * self.out_features
-        st["extra_macs"] += (
-            2 * branch_rows * self.out_features
-        )  # V_th/T_b scaling and z_b * rowsum per output
+        # V_th/T_b scaling and z_b * rowsum per output
+        st["extra_macs"] += 2 * branch_rows * self.out_features
 
     def _compiled(self, x2: torch.Tensor, runs: list[tuple[int, int, int]]) -> torch.Tensor:
         """All rows through the compiled encoder (kernel.py) in one call, each modality in its own exact layout,
@@ -172,10 +171,7 @@ class SpikeLinear(nn.Module):
     def _layout(self) -> kernel.Layout:
         """Every modality's own layout as arrays for the compiled loop (built on first use)."""
         if self._kernel_layout is None:
-            plans = [self._plan(m) for m in range(self.salient.shape[0])]
-            self._kernel_layout = kernel.Layout(
-                [(p.gathers[0], p.widths, p.steps) for p in plans], self.merge_window
-            )
+            self._kernel_layout = kernel.Layout(self.salient, self.merged_steps, self.merge_window)
         return self._kernel_layout
 
     def _gather(self, x2: torch.Tensor, plan: Plan, runs: list, ids: torch.Tensor | None) -> torch.Tensor:

@@ -78,3 +78,19 @@ def test_cuda_and_reference_requests_take_the_torch_path(monkeypatch):
     with pytest.raises(TypeError):  # the stub returns None: proof the compiled path was taken on CPU
         unit(torch.randn(1, 3, 16))
     assert called
+
+
+def test_layout_is_each_modalitys_own_plan_and_builds_no_unused_stack():
+    unit = _unit(30, 2, 4, seed=5, all_text_salient=True)  # text: one branch; visual: two
+    lay = unit._layout()
+    assert not unit._plans  # the masks suffice: no weight stack built yet
+    for m in (modality.TEXT, modality.VISUAL):
+        plan = unit._plan(m)
+        g = plan.gathers[0].view(len(plan.steps), plan.width)
+        cols = torch.cat([g[b, :w] for b, w in enumerate(plan.widths)])
+        assert lay.shape[m, 0] == len(plan.steps)
+        assert lay.gather[m, : cols.numel()].tolist() == cols.tolist()
+        assert lay.columns[m] == plan.weights.shape[1]  # the stack reads exactly the columns the loop writes
+    unit._plans.clear()
+    unit(torch.randn(1, 4, 30))  # text only
+    assert set(unit._plans) == {modality.TEXT}
