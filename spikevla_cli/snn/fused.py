@@ -11,6 +11,7 @@ for bit (tests/snn/test_fused.py checks it); the torch code stays the reference 
 from __future__ import annotations
 
 import importlib.util
+import math
 from collections.abc import Callable
 
 import numpy as np
@@ -43,10 +44,11 @@ def usable(*tensors: torch.Tensor) -> bool:
     )
 
 
-def _mt_train(
-    s: np.ndarray, th: np.ndarray, levels_floor: float, out: np.ndarray
-) -> None:  # pragma: no cover
-    """neuron.mt_spike_train on s (T+1, n) -> out (T+1, n), thresholds th (n,) per element. Compiled; the
+def _mt_train(  # pragma: no cover - compiled; tested against the torch loop
+    s: np.ndarray, theta: np.ndarray, inner: int, levels_floor: float, out: np.ndarray
+) -> None:
+    """neuron.mt_spike_train on s (T+1, n) -> out (T+1, n). Element e has threshold theta[(e // inner) % C]
+    (C = len(theta): one per tensor, or per channel of a slot laid out (outer, C, inner)). Compiled; the
     elements go in chunks whose state (membrane, 1 / (0.75 theta), ...) stays in cache over the T steps, and
     each step is a few branch-free passes over the chunk (they vectorise), the MT level taken from the float's
     sign and exponent bits through an int32 view, as the torch code does."""
@@ -60,12 +62,20 @@ def _mt_train(
     s0inv = np.empty(chunk, np.float32)
     v = np.empty(chunk, np.float32)  # membrane after reset, in units of 0.75 theta
     u = np.empty(chunk, np.float32)
+    th = np.empty(chunk, np.float32)
     bits = out.view(np.int32)
     mask = np.int32(-8388608)  # sign + exponent bits (neuron._SIGN_EXP_MASK)
+    n_ch = theta.shape[0]
+    ch, pos = 0, 0  # element e's channel and its place in the run of ``inner`` (counters: no division)
     for c0 in range(0, n, chunk):
         m = min(chunk, n - c0)
         for k in range(m):
-            inv[k] = one / (np.float32(0.75) * th[c0 + k])
+            th[k] = theta[ch]
+            pos += 1
+            if pos == inner:
+                pos = 0
+                ch = ch + 1 if ch + 1 < n_ch else 0
+            inv[k] = one / (np.float32(0.75) * th[k])
             s0inv[k] = s[0, c0 + k] * inv[k]
             out[0, c0 + k] = zero
         for step in range(1, steps + 1):
@@ -86,15 +96,22 @@ def _mt_train(
             for k in range(m):
                 z = min(max(row[k], -one), one)
                 v[k] = u[k] - gain * z
-                row[k] = z * th[c0 + k]
+                row[k] = z * th[k]
 
 
 def mt_spike_train(s: torch.Tensor, theta: torch.Tensor, num_levels: int) -> torch.Tensor:
     """The MT neuron's output wire for s (T+1, B, ...) float32 contiguous and thresholds ``theta``
     broadcastable to one slot: what neuron.mt_spike_train returns."""
-    th = theta.float().expand(s.shape[1:]).contiguous()
+    slot = s.shape[1:]
+    shape = (1,) * (len(slot) - theta.dim()) + tuple(theta.shape)  # aligned to the slot's dims
+    axes = [i for i, d in enumerate(shape) if d != 1]
+    if len(axes) > 1:  # thresholds over several dims: spell them out per element
+        th, inner = theta.expand(slot).contiguous().view(-1), 1
+    else:
+        th = theta.contiguous().view(-1)
+        inner = math.prod(slot[axes[0] + 1 :]) if axes else 1
     out = torch.empty_like(s)
-    compiled(_mt_train)(s.view(s.shape[0], -1).numpy(), th.view(-1).numpy(), 2.0 ** -(num_levels - 1),
+    compiled(_mt_train)(s.view(s.shape[0], -1).numpy(), th.numpy(), inner, 2.0 ** -(num_levels - 1),
                         out.view(s.shape[0], -1).numpy())  # fmt: skip
     return out
 

@@ -164,9 +164,8 @@ def test_convert_saves_reloads_and_answers_identically(tiny_vla, tmp_path) -> No
     again = sp.load_converted(out)
     assert isinstance(again.vision, sp.SpikingTower) and hasattr(again.llm, "spike_l_config")
     probe = smp[2]
-    assert torch.equal(
-        first_logits(again, probe), first_logits(snn, probe)
-    )  # needs aligned weights (_own_aligned)
+    # bit-equal only because from_pretrained gives unaligned tensors their own aligned copy (_own_aligned)
+    assert torch.equal(first_logits(again, probe), first_logits(snn, probe))
     visual = [v.encode_frames(probe["frames"]) for v in (snn, again)]
     assert torch.equal(*visual)
     assert snn.answer(probe["ids"], visual[0]) == again.answer(probe["ids"], visual[1])

@@ -22,10 +22,7 @@ import torch
 from spikevla_cli.snn import fused
 from spikevla_cli.snn.spike_l.neuron import _EPS, INITIAL_POTENTIAL
 
-
-def available() -> bool:
-    """True where the compiled encoder can run (numba importable)."""
-    return fused.available()
+_NO_HIST = np.zeros(1, dtype=np.int64)  # stands for the histogram when not recording (numba needs an array)
 
 
 def _encode_rows(  # pragma: no cover - compiled; its results are tested against the torch encoder
@@ -55,14 +52,13 @@ def _encode_rows(  # pragma: no cover - compiled; its results are tested against
     for m in range(n_mod):
         nb = shape[m, 0]
         spike_cols = 0
+        g_total = 0
         for b in range(nb):
             spike_cols += shape[m, 1 + 2 * b] * shape[m, 2 + 2 * b]
+            g_total += shape[m, 1 + 2 * b]
         g = gather[m]
         for i in range(order[m], order[m + 1]):
             row = x[order[n_mod + 1 + i]]
-            g_total = 0
-            for b in range(nb):
-                g_total += shape[m, 1 + 2 * b]
             for k in range(g_total):  # the row's channels in branch order, contiguous
                 buf[k] = row[g[k]]
             dst = out[i]
@@ -144,6 +140,3 @@ def encode_rows(x2: torch.Tensor, order: np.ndarray, layout: Layout, hist: np.nd
     fused.compiled(_encode_rows)(x2.numpy(), order, layout.shape, layout.gather, layout.levels, out.numpy(),
                  hist if record else _NO_HIST, record)  # fmt: skip
     return out
-
-
-_NO_HIST = np.zeros(1, dtype=np.int64)

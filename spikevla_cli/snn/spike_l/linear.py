@@ -29,6 +29,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from spikevla_cli.snn import fused
 from spikevla_cli.snn.spike_l import kernel, modality
 from spikevla_cli.snn.spike_l.plan import Plan, build_plan, encode
 
@@ -213,7 +214,7 @@ class SpikeLinear(nn.Module):
             ids, runs, per_seq = modality.layout(batch, tokens, x.device)
         else:
             ids, runs, per_seq = None, [(0, n, modality.TEXT)], None
-        if self.encoder == "auto" and x.device.type == "cpu" and kernel.available():
+        if self.encoder == "auto" and x.device.type == "cpu" and fused.available():
             y = self._compiled(x2, runs)
         elif len(runs) > modality.NUM_MODALITIES and per_seq is not None:
             # every sequence has the same [visual, text] layout: each token range over the batch is one block of

@@ -3,11 +3,12 @@
 import pytest
 import torch
 
+from spikevla_cli.snn import fused
 from spikevla_cli.snn.spike_l import kernel, modality
 from spikevla_cli.snn.spike_l.linear import SpikeLinear, _row_order
 from spikevla_cli.snn.spike_l.plan import encode
 
-pytestmark = pytest.mark.skipif(not kernel.available(), reason="numba not installed")
+pytestmark = pytest.mark.skipif(not fused.available(), reason="numba not installed")
 
 
 def _unit(c: int, tm: int, L: int, seed: int, all_text_salient: bool = False) -> SpikeLinear:

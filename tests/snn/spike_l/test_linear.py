@@ -99,9 +99,8 @@ def _reference(x, w, b, salient, ids, tm, L):
     return torch.stack(ys), slots, events
 
 
-@pytest.mark.parametrize(
-    "encoder", ["auto", "torch"]
-)  # the compiled CPU loop and the torch ops (CUDA's path)
+# "auto" is the compiled CPU loop, "torch" the torch ops (CUDA's path): both against the hand-written reference
+@pytest.mark.parametrize("encoder", ["auto", "torch"])
 def test_modalities_with_different_branch_sizes_share_one_padded_layout(encoder):
     """Visual tokens with 7 salient channels, text with 3 (or none): padding changes neither outputs nor counts."""
     c, o, tm, L = 16, 5, 2, 4
