@@ -4,11 +4,13 @@
     python scripts/bench_convert.py [--timesteps 8] [--batch 8] [--repeats 7] [--threads 2] [--json]
         [--set config.image_size=224 config.patch_size=16 ...]   # another tower shape (conf/model keys)
         [--profile]   # also where one spiking forward's time goes, by unit kind (forward hooks)
+        [--mmap] [--no-huge-pages] [--default-malloc]   # memory settings to compare (snn/alloc.py)
 
 Builds the embedded default tower (conf/model/tiny_siglip.yaml), calibrates it on the embedded photographs
 (conf/data/embedded.yaml, conf/calibration/default.yaml), then times in ONE process, interleaved so that load
 from other processes hits both alike: the ANN forward on a batch of evaluation photographs, and the spiking
-model called like the ANN (T steps, decoded output; the time loop folded into the batch). Reports medians.
+model called like the ANN (T steps, decoded output; the time loop folded into the batch). Reports medians;
+the ANN is also timed alone before the spiking model first runs, and the ratio uses the faster ANN median.
 With --json the last line is a JSON object with at least ``ratio``.
 """
 
@@ -16,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import resource
 import statistics
 import time
 from pathlib import Path
@@ -107,13 +110,18 @@ def main() -> None:
     ap.add_argument("--product-mode", default="telescoped", choices=["telescoped", "expand"])
     ap.add_argument("--default-malloc", action="store_true", help="skip keep_freed_memory() (glibc defaults)")
     ap.add_argument(
+        "--mmap", action="store_true", help="keep_freed_memory(mmap=True): blocks > 32 MiB mapped"
+    )
+    ap.add_argument("--no-huge-pages", action="store_true", help="keep_freed_memory(huge_pages=False)")
+    ap.add_argument(
         "--set", nargs="+", default=[], metavar="KEY=VALUE", help="conf/model/tiny_siglip.yaml changes"
     )
     ap.add_argument("--profile", action="store_true", help="time one spiking forward by unit kind")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
-    tuned = False if args.default_malloc else keep_freed_memory()  # as `spikevla convert` does
+    # as `spikevla convert` does; before any tensor is made, since c10 reads THP_MEM_ALLOC_ENABLE once
+    tuned = not args.default_malloc and keep_freed_memory(mmap=args.mmap, huge_pages=not args.no_huge_pages)
 
     ann, batches, x, model_cfg = embedded_tower(args.batch, args.set)
     cfg = ConversionConfig(timesteps=args.timesteps, product_mode=args.product_mode)
@@ -128,12 +136,20 @@ def main() -> None:
         return time.perf_counter() - t
 
     ann_fn, snn_fn = (lambda: ann(**x)), (lambda: snn(**x))
-    timed(ann_fn), timed(snn_fn)  # warm-up (allocator, oneDNN primitives)
+    timed(ann_fn)  # warm-up (allocator, oneDNN primitives)
+    # The ANN alone first: once the spiking model has run, the ANN interleaved with it was up to 1.3x slower
+    # in some runs (the heap full of its freed wires); the ratio takes the faster of the two ANN medians.
+    a_alone = statistics.median(timed(ann_fn) for _ in range(args.repeats))
+    timed(snn_fn)
     t_ann, t_snn = [], []
+    r0 = resource.getrusage(resource.RUSAGE_SELF)
     for _ in range(args.repeats):
         t_ann.append(timed(ann_fn))
         t_snn.append(timed(snn_fn))
-    a, s = statistics.median(t_ann), statistics.median(t_snn)
+    r1 = resource.getrusage(resource.RUSAGE_SELF)  # kernel time and page faults: the ANN's are ~0
+    sys_s, faults = (r1.ru_stime - r0.ru_stime) / args.repeats, (r1.ru_minflt - r0.ru_minflt) / args.repeats
+    a_inter, s = statistics.median(t_ann), statistics.median(t_snn)
+    a = min(a_alone, a_inter)
     ratio = s / (args.timesteps * a)
     rows = [
         (
@@ -143,9 +159,15 @@ def main() -> None:
         ),
         ("batch / T / threads", f"{args.batch} / {args.timesteps} / {args.threads}"),
         ("malloc keeps freed memory", str(tuned)),
-        ("t_ANN (median, s)", f"{a:.4f}"),
+        (
+            "blocks > 32 MiB mapped / huge pages",
+            f"{args.mmap or not tuned} / {tuned and not args.no_huge_pages}",
+        ),
+        ("t_ANN (median, s): alone / interleaved", f"{a_alone:.4f} / {a_inter:.4f}"),
         (f"t_SNN(T={args.timesteps}) (median, s)", f"{s:.4f}"),
         ("ratio t_SNN / (T t_ANN)", f"{ratio:.3f}  (target <= 1.5)"),
+        ("t_SNN spread (min-max, s)", f"{min(t_snn):.4f}-{max(t_snn):.4f}"),
+        ("kernel time / page faults per ANN+SNN pair", f"{sys_s:.3f} s / {faults:.0f}"),
         ("calibration + conversion (s)", f"{calib_s:.2f}"),
     ]
     if args.profile:
@@ -158,8 +180,10 @@ def main() -> None:
     for k, v in rows:
         print(f"{k:<{width}}  {v}")
     if args.json:
-        print(json.dumps({"ratio": ratio, "t_ann_s": a, "t_snn_s": s, "timesteps": args.timesteps,
-                          "batch": args.batch, "threads": args.threads, "calibration_s": calib_s, "malloc_tuned": tuned,
+        print(json.dumps({"ratio": ratio, "t_ann_s": a, "t_ann_alone_s": a_alone, "t_ann_interleaved_s": a_inter, "t_snn_s": s, "timesteps": args.timesteps,
+                          "batch": args.batch, "threads": args.threads,
+                          "t_snn_all_s": t_snn, "sys_s_per_pair": sys_s, "page_faults_per_pair": faults, "calibration_s": calib_s, "malloc_tuned": tuned,
+                          "mmap": args.mmap or not tuned, "huge_pages": tuned and not args.no_huge_pages,
                           "image_size": model_cfg.config.image_size, "hidden": model_cfg.config.hidden_size,
                           "layers": model_cfg.config.num_hidden_layers}))  # fmt: skip
 

@@ -7,6 +7,7 @@ Hydra owns the rest of argv, so ``-m`` sweeps, launchers, ``--cfg job``, ``--hel
 
 from __future__ import annotations
 
+import os
 import sys
 from collections.abc import Sequence
 
@@ -106,6 +107,8 @@ def main(argv: Sequence[str] | None = None) -> None:
 
     with signals.installed("spikevla " + " ".join(argv[: 2 if argv[0] == "eval" else 1])):
         stage, rest = resolve(argv)
+        if stage.name == "convert":  # huge-page blocks for the spiking wires; c10 reads this before its
+            os.environ.setdefault("THP_MEM_ALLOC_ENABLE", "1")  # first tensor (snn/alloc.py, docs/convert.md)
         from spikevla_cli.stages import hydra_entry  # imported here: hydra/torch load only for real stages
 
         hydra_entry(stage, rest)  # the stage's own overrides (benchmark=...) go after Hydra's flags
