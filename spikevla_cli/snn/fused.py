@@ -36,18 +36,41 @@ def compiled(fn: Callable) -> Callable:
     return _compiled[fn]
 
 
+def memory_order(t: torch.Tensor) -> list[int] | None:
+    """The dims of ``t`` from outermost to innermost in memory, dim 0 first, when ``t`` is a permutation of a
+    contiguous tensor whose dim 0 is outermost; else None. Attention hands its units such wires: q and v are
+    (B, H, N, d) views of a (B, N, H, d) projection and k^T a transposed view of k. Elementwise loops run on
+    them in memory order and leave the same strides, so they need no copy."""
+    if t.is_contiguous():
+        return list(range(t.dim()))
+    perm = sorted(range(t.dim()), key=lambda d: (d != 0, -t.stride(d), d))
+    return perm if t.permute(perm).is_contiguous() else None
+
+
+def _flat(t: torch.Tensor, perm: list[int]) -> np.ndarray:
+    """(T+1, n) numpy view of wire ``t`` in memory order ``perm`` (no copy)."""
+    m = t.permute(perm)
+    return m.view(m.shape[0], -1).numpy()
+
+
 def usable(*tensors: torch.Tensor) -> bool:
-    """The compiled loops take contiguous float32 CPU tensors outside autograd (no gradient flows through them)."""
+    """The compiled loops take float32 CPU tensors outside autograd (no gradient flows through them) that are
+    contiguous or, for a wire, a permutation of a contiguous one with time outermost (:func:`memory_order`)."""
     return _HAS_NUMBA and all(
-        t.device.type == "cpu" and t.dtype == torch.float32 and t.is_contiguous() and not t.requires_grad
+        t.device.type == "cpu"
+        and t.dtype == torch.float32
+        and not t.requires_grad
+        and memory_order(t) is not None
         for t in tensors
     )
 
 
 def _mt_train(  # pragma: no cover - compiled; tested against the torch loop
-    s: np.ndarray, theta: np.ndarray, inner: int, levels_floor: float, out: np.ndarray
+    s: np.ndarray, theta: np.ndarray, inner: int, levels_floor: float, out: np.ndarray, means: bool
 ) -> None:
-    """neuron.mt_spike_train on s (T+1, n) -> out (T+1, n). Element e has threshold theta[(e // inner) % C]
+    """neuron.mt_spike_train on s (T+1, n) -> out (T+1, n); with ``means``, out gets the running means of the
+    spike wire instead (timecode.running_means of it, the same float ops as :func:`_means`: a spike wire's
+    slot 0 is 0, so its -s[0]/t term adds -0.0, which changes nothing). Element e has threshold theta[(e // inner) % C]
     (C = len(theta): one per tensor, or per channel of a slot laid out (outer, C, inner)). Compiled; the
     elements go in chunks whose state (membrane, 1 / (0.75 theta), ...) stays in cache over the T steps, and
     each step is a few branch-free passes over the chunk (they vectorise), the MT level taken from the float's
@@ -63,6 +86,7 @@ def _mt_train(  # pragma: no cover - compiled; tested against the torch loop
     v = np.empty(chunk, np.float32)  # membrane after reset, in units of 0.75 theta
     u = np.empty(chunk, np.float32)
     th = np.empty(chunk, np.float32)
+    acc = np.zeros(chunk, np.float32)  # running mean of the output (``means``)
     bits = out.view(np.int32)
     mask = np.int32(-8388608)  # sign + exponent bits (neuron._SIGN_EXP_MASK)
     n_ch = theta.shape[0]
@@ -78,6 +102,7 @@ def _mt_train(  # pragma: no cover - compiled; tested against the torch loop
             inv[k] = one / (np.float32(0.75) * th[k])
             s0inv[k] = s[0, c0 + k] * inv[k]
             out[0, c0 + k] = zero
+            acc[k] = zero
         for step in range(1, steps + 1):
             row, brow, srow = out[step, c0 : c0 + m], bits[step, c0 : c0 + m], s[step, c0 : c0 + m]
             if step == 1:
@@ -93,26 +118,38 @@ def _mt_train(  # pragma: no cover - compiled; tested against the torch loop
                 row[k] = u[k] if abs(u[k]) > lam else zero
             for k in range(m):
                 brow[k] = brow[k] & mask
-            for k in range(m):
-                z = min(max(row[k], -one), one)
-                v[k] = u[k] - gain * z
-                row[k] = z * th[k]
+            if means:
+                a = np.float64(np.float32(1.0 / step))
+                for k in range(m):
+                    z = min(max(row[k], -one), one)
+                    v[k] = u[k] - gain * z
+                    acc[k] = np.float32(np.float64(acc[k]) + a * np.float64(z * th[k]))
+                    row[k] = acc[k]
+            else:
+                for k in range(m):
+                    z = min(max(row[k], -one), one)
+                    v[k] = u[k] - gain * z
+                    row[k] = z * th[k]
 
 
-def mt_spike_train(s: torch.Tensor, theta: torch.Tensor, num_levels: int) -> torch.Tensor:
-    """The MT neuron's output wire for s (T+1, B, ...) float32 contiguous and thresholds ``theta``
-    broadcastable to one slot: what neuron.mt_spike_train returns."""
-    slot = s.shape[1:]
-    shape = (1,) * (len(slot) - theta.dim()) + tuple(theta.shape)  # aligned to the slot's dims
-    axes = [i for i, d in enumerate(shape) if d != 1]
+def mt_spike_train(
+    s: torch.Tensor, theta: torch.Tensor, num_levels: int, means: bool = False
+) -> torch.Tensor:
+    """The MT neuron's output wire for a wire s (T+1, B, ...) that :func:`usable` takes and thresholds ``theta``
+    broadcastable to one slot: what neuron.mt_spike_train returns (``means``: the running means of it)."""
+    perm = memory_order(s)
+    slot_perm = [d - 1 for d in perm[1:]]
+    slot = s.permute(perm).shape[1:]  # one slot's shape in memory order
+    aligned = (1,) * (s.dim() - 1 - theta.dim()) + tuple(theta.shape)  # theta aligned to the slot's dims
+    theta = theta.reshape(aligned).permute(slot_perm)
+    axes = [i for i, d in enumerate(theta.shape) if d != 1]
     if len(axes) > 1:  # thresholds over several dims: spell them out per element
         th, inner = theta.expand(slot).contiguous().view(-1), 1
     else:
         th = theta.contiguous().view(-1)
         inner = math.prod(slot[axes[0] + 1 :]) if axes else 1
-    out = torch.empty_like(s)
-    compiled(_mt_train)(s.view(s.shape[0], -1).numpy(), th.numpy(), inner, 2.0 ** -(num_levels - 1),
-                        out.view(s.shape[0], -1).numpy())  # fmt: skip
+    out = torch.empty_like(s)  # s's strides: the same memory order
+    compiled(_mt_train)(_flat(s, perm), th.numpy(), inner, 2.0 ** -(num_levels - 1), _flat(out, perm), means)
     return out
 
 
@@ -140,8 +177,9 @@ def _means(s: np.ndarray, c: np.ndarray) -> None:  # pragma: no cover - compiled
 
 
 def running_means(s: torch.Tensor) -> torch.Tensor:
-    c = torch.empty_like(s)
-    compiled(_means)(s.view(s.shape[0], -1).numpy(), c.view(s.shape[0], -1).numpy())
+    perm = memory_order(s)
+    c = torch.empty_like(s)  # s's strides
+    compiled(_means)(_flat(s, perm), _flat(c, perm))
     return c
 
 
@@ -162,7 +200,13 @@ def _encode(c0: np.ndarray, rest: np.ndarray, out: np.ndarray) -> None:  # pragm
 
 def encode_from_means(c0: torch.Tensor, rest: torch.Tensor) -> torch.Tensor:
     """Wire (T+1, ...) from the bias slot c0 and the running means rest = c[1..T] (timecode.encode_from_means)."""
-    out = torch.empty((rest.shape[0] + 1, *rest.shape[1:]), dtype=rest.dtype)
-    compiled(_encode)(c0.reshape(-1).numpy(), rest.view(rest.shape[0], -1).numpy(),
-                      out.view(out.shape[0], -1).numpy())  # fmt: skip
-    return out
+    perm = memory_order(rest)
+    inv = sorted(range(len(perm)), key=perm.__getitem__)
+    slot_perm = [d - 1 for d in perm[1:]]
+    mem = rest.permute(perm)
+    out = torch.empty((mem.shape[0] + 1, *mem.shape[1:]), dtype=rest.dtype)  # in rest's memory order
+    c0 = c0.expand(rest.shape[1:]).permute(slot_perm).contiguous()
+    compiled(_encode)(
+        c0.view(-1).numpy(), mem.reshape(mem.shape[0], -1).numpy(), out.view(out.shape[0], -1).numpy()
+    )
+    return out.permute(inv)

@@ -62,9 +62,8 @@ def product_wire(
     ca = tc.running_means(a)
     cb = tc.running_means(b)
     if mode == "telescoped":
-        if zero_bias:  # P[0] = 0: one matmul fewer
-            p = torch.matmul(ca[1:], cb[1:])
-            return tc.encode_from_means(p, bias=torch.zeros_like(p[0]))
+        if zero_bias:
+            return telescoped_product(ca, cb)
         return tc.encode_from_means(torch.matmul(ca, cb))
     if mode != "expand":
         raise ValueError(f"snn.product_mode={mode}: expected expand or telescoped")
@@ -73,6 +72,13 @@ def product_wire(
     bias = torch.matmul(ca[:1], cb[:1])
     inc = torch.matmul(da, cb[:-1]) + torch.matmul(ca[:-1], db) + torch.matmul(da / t, db)
     return torch.cat([bias, bias + inc], dim=0)
+
+
+def telescoped_product(ca: torch.Tensor, cb: torch.Tensor) -> torch.Tensor:
+    """Telescoped product wire from the operands' running means (T+1, B, ..., N, K) and (T+1, B, ..., K, M)
+    when both operands are spike wires (c[0] = 0, so P[0] = 0: one matmul fewer)."""
+    p = torch.matmul(ca[1:], cb[1:])
+    return tc.encode_from_means(p, bias=torch.zeros_like(p[0]))
 
 
 class MatMul(nn.Module):

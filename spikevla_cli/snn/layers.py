@@ -17,7 +17,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from spikevla_cli.snn import timecode as tc
-from spikevla_cli.snn.graded import product_wire
+from spikevla_cli.snn.graded import product_wire, telescoped_product
 from spikevla_cli.snn.guard import inside_unit
 from spikevla_cli.snn.neuron import DiffNeuron
 
@@ -142,6 +142,13 @@ class SpikingMatMul(_Recorder):
 
     def forward(self, a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
         ctx = tc.current()
+        fast = ctx is not None and self.mode == "telescoped" and not ctx.record
+        if fast and a.dtype == b.dtype == torch.float32:  # (a bf16 wire would round the spikes first)
+            # the telescoped product reads only its operands' running means: the neurons hand them over
+            # directly (bit for bit the means of their spikes), and the spike wires are never written
+            ca, cb = self.neuron_a.decoded(a), self.neuron_b.decoded(b)
+            with inside_unit():
+                return tc.fold(telescoped_product(ca, cb)).to(a.dtype)
         za, zb = self.neuron_a(a), self.neuron_b(b)
         if ctx is None:
             return torch.matmul(za, zb)

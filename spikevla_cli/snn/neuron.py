@@ -46,13 +46,17 @@ def mt_quantize_(r: torch.Tensor, num_levels: int, out: torch.Tensor | None = No
     return out.clamp_(-1.0, 1.0)
 
 
-def mt_spike_train(s: torch.Tensor, theta: torch.Tensor, num_levels: int) -> torch.Tensor:
+def mt_spike_train(
+    s: torch.Tensor, theta: torch.Tensor, num_levels: int, means: bool = False
+) -> torch.Tensor:
     """Spike train of a differential MT neuron for a whole wire (time-major, folded batch unfolded).
 
     Args:
         s: input wire, shape (T+1, B, ...); s[0] is the bias, s[t] - s[0] the increments.
         theta: thresholds broadcastable to one slot s[0] (per tensor or per channel), > 0.
         num_levels: n >= 1 levels theta/2^k.
+        means: return the running means of the output wire (timecode.running_means of it) instead; the
+            compiled loop then never writes the spikes (the product units need only the means).
     Returns:
         Output wire (T+1, B, ...) with bias 0 and the graded spikes theta*z[t] at t >= 1 (float32).
 
@@ -63,7 +67,7 @@ def mt_spike_train(s: torch.Tensor, theta: torch.Tensor, num_levels: int) -> tor
     steps = s.shape[0] - 1
     theta = theta.float()
     if fused.usable(s, theta) and theta.dim() <= s.dim() - 1:  # the same ops compiled (fused.py)
-        return fused.mt_spike_train(s, theta, num_levels)
+        return fused.mt_spike_train(s, theta, num_levels, means)
     inv = 1.0 / (FIRE_FRACTION * theta)
     out = torch.empty_like(s)
     out[0].zero_()
@@ -82,7 +86,7 @@ def mt_spike_train(s: torch.Tensor, theta: torch.Tensor, num_levels: int) -> tor
         mt_quantize_(u, num_levels, out=z)
         torch.sub(u, z, alpha=gain, out=v)
         z.mul_(theta)
-    return out
+    return tc.running_means(out) if means else out
 
 
 def identity_spike_train(s: torch.Tensor) -> torch.Tensor:
@@ -154,6 +158,15 @@ class DiffNeuron(nn.Module):
             out = tc.fold(out).to(x.dtype)
         self._cache = (x, x._version, out)
         return out
+
+    def decoded(self, x: torch.Tensor) -> torch.Tensor:
+        """In spiking mode: the running means (T+1, B, ...) of the spike wire that ``forward(x)`` emits, bit
+        for bit ``timecode.running_means(unfold(forward(x)))``, without materialising the spikes."""
+        s = tc.unfold(x, tc.current())
+        with inside_unit():
+            if self.quantizer == "identity":
+                return tc.running_means(identity_spike_train(s.float()))
+            return mt_spike_train(s, self.theta_for(s[0], time_major=False), self.num_levels, means=True)
 
     def clear(self) -> None:
         """Drop the per-forward cache (state between forward passes is none: every pass replays t = 0..T)."""

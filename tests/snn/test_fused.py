@@ -42,10 +42,30 @@ def test_running_means_and_their_inverse_equal_the_torch_loops(monkeypatch, step
                        _torch_only(monkeypatch, tc.encode_from_means, s[1:], bias))  # fmt: skip
 
 
+@pytest.mark.parametrize("view", ["q", "k^T"])
+def test_permuted_attention_wires_take_the_compiled_loops_with_the_same_numbers(monkeypatch, view):
+    """q and v are (B, H, N, d) views of a (B, N, H, d) projection, k^T a further transpose: the loops run
+    on them in memory order, give the torch numbers and keep the input's strides."""
+    g = torch.Generator().manual_seed(7)
+    proj = torch.randn(9, 2, 11, 3, 5, generator=g) * 2  # (T+1, B, N, H, d)
+    s = proj.permute(0, 1, 3, 2, 4) if view == "q" else proj.permute(0, 1, 3, 4, 2)
+    assert not s.is_contiguous() and fused.usable(s)
+    theta = (torch.rand(3, generator=g) + 0.1).view(1, 3, 1, 1)  # per head (channel_dim 1 of one slot)
+    for fn, args in ((neuron.mt_spike_train, (s, theta, 6)), (neuron.mt_spike_train, (s, theta, 6, True)),
+                     (tc.running_means, (s,)),
+                     (tc.encode_from_means, (s,)), (tc.encode_from_means, (s[1:], s[0] * 0.5))):  # fmt: skip
+        got, ref = fn(*args), _torch_only(monkeypatch, fn, *args)
+        assert torch.equal(got, ref)
+        assert got.stride() == s.stride() or fn is tc.encode_from_means
+        assert fused.memory_order(got) == fused.memory_order(s)
+
+
 def test_other_tensors_take_the_torch_code():
     x = torch.randn(3, 4)
     assert fused.usable(x)
+    assert fused.usable(torch.randn(2, 3, 4).transpose(1, 2))  # a permutation with dim 0 outermost
+    assert not fused.usable(x.t())  # dim 0 is not the outermost
+    assert not fused.usable(torch.randn(4, 6)[:, ::2])  # not dense
     assert not fused.usable(x.double())
-    assert not fused.usable(x.t())  # not contiguous
     assert not fused.usable(x.to(torch.bfloat16))
     assert not fused.usable(torch.randn(2, 3, requires_grad=True))  # numpy cannot carry a gradient
