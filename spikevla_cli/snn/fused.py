@@ -3,13 +3,14 @@
 The differential code runs T steps of a few elementwise ops per unit: the MT neuron ~7 ops per step, the
 running means and their inverse 2 per step (timecode.py, neuron.py). In torch each op is a pass over a whole
 slot, so a neuron reads and writes its wire ~7T times; the loops here keep each element's state in registers
-and pass over the wire once. Each repeats its torch twin op for op in float32, so the numbers are the same bit
-for bit (tests/snn/test_fused.py checks it); the torch code stays the reference and runs wherever these do not
+and pass over the wire once. Each repeats its torch twin op for op in float32, rounding once where torch's
+kernels fuse a multiply-add, so the numbers are the same bit for bit (tests/snn/test_fused.py checks it); the torch code stays the reference and runs wherever these do not
 (CUDA, other dtypes, an install without numba). Single-threaded, like the benches' one torch thread.
 """
 
 from __future__ import annotations
 
+import functools
 import importlib.util
 import math
 from collections.abc import Callable
@@ -66,7 +67,7 @@ def usable(*tensors: torch.Tensor) -> bool:
 
 
 def _mt_train(  # pragma: no cover - compiled; tested against the torch loop
-    s: np.ndarray, theta: np.ndarray, inner: int, levels_floor: float, out: np.ndarray, means: bool
+    s: np.ndarray, theta: np.ndarray, inner: int, levels_floor: float, out: np.ndarray, means: bool, fma: bool
 ) -> None:
     """neuron.mt_spike_train on s (T+1, n) -> out (T+1, n); with ``means``, out gets the running means of the
     spike wire instead (timecode.running_means of it, the same float ops as :func:`_means`: a spike wire's
@@ -108,6 +109,12 @@ def _mt_train(  # pragma: no cover - compiled; tested against the torch loop
             if step == 1:
                 for k in range(m):
                     u[k] = srow[k] * inv[k]
+            elif fma:  # torch's addcmul_ rounds once (:func:`addcmul_rounds_once`); float64 holds the product
+                mult = np.float32(step / (step - 1))
+                for k in range(m):
+                    x = v[k] * mult
+                    x = x - s0inv[k]
+                    u[k] = np.float32(np.float64(x) + np.float64(srow[k]) * np.float64(inv[k]))
             else:
                 mult = np.float32(step / (step - 1))
                 for k in range(m):
@@ -132,6 +139,19 @@ def _mt_train(  # pragma: no cover - compiled; tested against the torch loop
                     row[k] = z * th[k]
 
 
+@functools.cache
+def addcmul_rounds_once() -> bool:
+    """Whether torch's CPU ``addcmul_`` (the neuron's u += s * inv) rounds x + a b once, as a fused multiply-add.
+    Its vectorised kernels do where the compiler contracted them (the AVX2/AVX-512 builds here); a kernel
+    without FMA rounds the product first. The neuron's loop follows whichever torch does, so that the
+    spikes stay the torch loop's bit for bit: an ulp in u flips a spike where u sits on a level boundary
+    (2 of 1.2 M spikes of one block of the embedded tower, before this check)."""
+    g = torch.Generator().manual_seed(0)
+    x, a, b = (torch.randn(4096, generator=g) for _ in range(3))
+    once = (x.double() + a.double() * b.double()).float()
+    return torch.equal(x.clone().addcmul_(a, b), once)
+
+
 def mt_spike_train(
     s: torch.Tensor, theta: torch.Tensor, num_levels: int, means: bool = False
 ) -> torch.Tensor:
@@ -149,7 +169,8 @@ def mt_spike_train(
         th = theta.contiguous().view(-1)
         inner = math.prod(slot[axes[0] + 1 :]) if axes else 1
     out = torch.empty_like(s)  # s's strides: the same memory order
-    compiled(_mt_train)(_flat(s, perm), th.numpy(), inner, 2.0 ** -(num_levels - 1), _flat(out, perm), means)
+    compiled(_mt_train)(_flat(s, perm), th.numpy(), inner, 2.0 ** -(num_levels - 1), _flat(out, perm), means,
+                        addcmul_rounds_once())  # fmt: skip
     return out
 
 

@@ -69,3 +69,20 @@ def test_other_tensors_take_the_torch_code():
     assert not fused.usable(x.double())
     assert not fused.usable(x.to(torch.bfloat16))
     assert not fused.usable(torch.randn(2, 3, requires_grad=True))  # numpy cannot carry a gradient
+
+
+def test_the_neuron_rounds_its_input_update_as_torch_does_on_a_level_boundary(monkeypatch):
+    """A membrane that lands one ulp from a level boundary: found in the embedded tower's first block, where
+    the loop's u = x + s * inv, rounded twice, fired -theta/2 and torch's addcmul_, rounded once, -theta/4.
+    The loop follows torch's rounding (fused.addcmul_rounds_once), and the other rounding would differ here."""
+    seq = [0.15736587345600128, 1.7598798274993896, 0.7906918525695801, 0.26184606552124023,
+           -0.10270977020263672, 0.08740782737731934, 0.35550785064697266, 0.11427569389343262,
+           0.2259674072265625]  # fmt: skip
+    s = torch.tensor(seq).view(9, 1, 1).expand(9, 1, 64).contiguous()  # 64 wide: torch's vector kernel
+    theta = torch.tensor(24.236825942993164)
+    got = neuron.mt_spike_train(s, theta, 6)
+    assert torch.equal(got, _torch_only(monkeypatch, neuron.mt_spike_train, s, theta, 6))
+    other = torch.empty_like(s)
+    fused.compiled(fused._mt_train)(s.view(9, -1).numpy(), theta.view(1).numpy(), 1, 2.0**-5,
+                                    other.view(9, -1).numpy(), False, not fused.addcmul_rounds_once())  # fmt: skip
+    assert not torch.equal(got, other)
