@@ -1,5 +1,7 @@
 """The compiled time recurrences (fused.py) give the torch code's numbers bit for bit."""
 
+from pathlib import Path
+
 import pytest
 import torch
 
@@ -86,3 +88,27 @@ def test_the_neuron_rounds_its_input_update_as_torch_does_on_a_level_boundary(mo
     fused.compiled(fused._mt_train)(s.view(9, -1).numpy(), theta.view(1).numpy(), 1, 2.0**-5,
                                     other.view(9, -1).numpy(), False, not fused.addcmul_rounds_once())  # fmt: skip
     assert not torch.equal(got, other)
+
+
+def _tower_outputs(monkeypatch, compiled: bool) -> torch.Tensor:
+    from omegaconf import OmegaConf
+
+    from spikevla_cli.models.vision import build_vision_model, image_size_of, model_inputs
+    from spikevla_cli.snn.converter import ConversionConfig, convert
+
+    root = Path(__file__).resolve().parents[2]
+    ann = build_vision_model(OmegaConf.load(root / "conf/model/tiny_siglip.yaml"), seed=0)
+    size = image_size_of(ann)
+    g = torch.Generator().manual_seed(0)
+    images = torch.rand(12, 3, size, size, generator=g) * 2 - 1
+    snn = convert(ann, [model_inputs(ann, images[:4])], ConversionConfig(timesteps=8), progress=False)
+    with monkeypatch.context() as m, torch.no_grad():
+        if not compiled:
+            m.setattr(fused, "_HAS_NUMBA", False)
+        return snn(**model_inputs(ann, images[4:])).pooler_output
+
+
+def test_the_embedded_tower_gives_the_torch_numbers_with_the_compiled_loops(monkeypatch):
+    """The whole converted tower at T = 8, batch 8: millions of neuron updates, so rounding that differs only
+    on level boundaries shows here although the per-call tests above miss it."""
+    assert torch.equal(_tower_outputs(monkeypatch, True), _tower_outputs(monkeypatch, False))
