@@ -12,9 +12,9 @@ Three process-wide settings, all no-ops off glibc/Linux:
 - ``huge_pages=True``: PyTorch's own switch ``THP_MEM_ALLOC_ENABLE=1``: c10's CPU allocator requests blocks of
   >= 2 MiB with 2 MiB alignment and madvises them MADV_HUGEPAGE, so a block that is faulted in costs one fault
   per 2 MiB instead of 512 (where the kernel allows madvise'd transparent huge pages). The aligned requests are
-  also what lets glibc hand a freed block back: with c10's usual 64-byte alignment a request of the freed
-  block's size did not fit it and the heap grew instead, faulting the new pages in (tests/snn/test_alloc.py
-  measures both). c10 reads the variable once, on an early allocation, so this must run before the model is
+  also what lets glibc hand a freed block back reliably: with c10's usual 64-byte alignment a request of the
+  freed block's size mostly did not fit it and the heap grew instead, faulting the new pages in (measured on
+  a 40 MB block; tests/snn/test_alloc.py checks the settings used). c10 reads the variable once, on an early allocation, so this must run before the model is
   built. A value the user set is left as it is.
 docs/convert.md "Performance" has the measurements behind each setting.
 """

@@ -46,9 +46,8 @@ def _thp_madvise_allowed() -> bool:
 def test_large_freed_blocks_are_reused_without_page_faults():
     assert _faults(mmap=False, huge=True) < 100  # the defaults: the freed heap block is reused
     assert _faults(mmap=True, huge=False) > PAGES_4K * 0.9  # mapped anew and faulted in page by page
-    # heap only, no 2 MiB requests: a 64-byte-aligned request of the freed block's size does not fit it, so
-    # the heap grows by 40 MB instead and the new pages fault in
-    assert _faults(mmap=False, huge=False) > PAGES_4K * 0.9
+    # Heap only without the 2 MiB requests is not asserted: whether a 64-byte-aligned request of the freed
+    # block's size fits it depends on what else sits on the heap (here it mostly did not: 10,240 faults).
 
 
 @pytest.mark.skipif(not _thp_madvise_allowed(), reason="transparent huge pages disabled in this kernel")
