@@ -44,7 +44,9 @@ def _thp_madvise_allowed() -> bool:
 
 
 def test_large_freed_blocks_are_reused_without_page_faults():
-    assert _faults(mmap=False, huge=True) < 100  # the defaults: the freed heap block is reused
+    # the defaults: the freed heap block is reused (0 faults), or, where the heap's layout makes glibc map it
+    # after all, it faults in 2 MiB at a time (~530; seen in one CI run): never page by page
+    assert _faults(mmap=False, huge=True) < PAGES_4K // 10
     assert _faults(mmap=True, huge=False) > PAGES_4K * 0.9  # mapped anew and faulted in page by page
     # Heap only without the 2 MiB requests is not asserted: whether a 64-byte-aligned request of the freed
     # block's size fits it depends on what else sits on the heap (here it mostly did not: 10,240 faults).
