@@ -14,8 +14,9 @@ Three process-wide settings, all no-ops off glibc/Linux:
   per 2 MiB instead of 512 (where the kernel allows madvise'd transparent huge pages). The aligned requests are
   also what lets glibc hand a freed block back reliably: with c10's usual 64-byte alignment a request of the
   freed block's size mostly did not fit it and the heap grew instead, faulting the new pages in (measured on
-  a 40 MB block; tests/snn/test_alloc.py checks that the defaults never fault page by page). c10 reads the variable once, on an early allocation, so this must run before the model is
-  built. A value the user set is left as it is.
+  a 40 MB block; tests/snn/test_alloc.py checks that the defaults never fault page by page). c10 reads the
+  variable once, at the process's first tensor, so this must run before any tensor is made (``spikevla
+  convert`` sets it in cli.py, before torch loads). A value the user set is left as it is.
 docs/convert.md "Performance" has the measurements behind each setting.
 """
 

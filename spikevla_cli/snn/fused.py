@@ -4,8 +4,8 @@ The differential code runs T steps of a few elementwise ops per unit: the MT neu
 running means and their inverse 2 per step (timecode.py, neuron.py). In torch each op is a pass over a whole
 slot, so a neuron reads and writes its wire ~7T times; the loops here keep each element's state in registers
 and pass over the wire once. Each repeats its torch twin op for op in float32, rounding once where torch's
-kernels fuse a multiply-add, so the numbers are the same bit for bit (tests/snn/test_fused.py checks it); the torch code stays the reference and runs wherever these do not
-(CUDA, other dtypes, an install without numba). Single-threaded, like the benches' one torch thread.
+kernels fuse a multiply-add, so the numbers are the same bit for bit (tests/snn/test_fused.py checks it); the
+torch code stays the reference and runs wherever these do not (CUDA, other dtypes, an install without numba). Single-threaded, like the benches' one torch thread.
 """
 
 from __future__ import annotations
@@ -109,6 +109,8 @@ def _mt_train(  # pragma: no cover - compiled; tested against the torch loop
             if step == 1:
                 for k in range(m):
                     u[k] = srow[k] * inv[k]
+            # Separate loops per case, not a branch inside one: with the branch inside, numba did not vectorise
+            # them and the neuron took 1.9x as long (0.84 vs 0.44 ms on the small tower's slot).
             elif fma:  # torch's addcmul_ rounds once (:func:`addcmul_rounds_once`); float64 holds the product
                 mult = np.float32(step / (step - 1))
                 for k in range(m):
