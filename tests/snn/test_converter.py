@@ -213,3 +213,28 @@ def test_expand_and_telescoped_products_give_the_same_model_output() -> None:
         snn = convert(model, [x], ConversionConfig(timesteps=6, product_mode=mode), progress=False)
         outs.append(snn(**x).last_hidden_state)
     assert torch.allclose(outs[0], outs[1], atol=1e-4)
+
+
+@pytest.mark.parametrize("name", ["siglip", "siglip2", "vit"])
+def test_the_residual_stream_runs_contiguous_in_spiking_mode_with_the_same_numbers(name: str) -> None:
+    """SigLIP's embeddings hand the blocks a transposed view of the patch grid; the converted model makes it
+    contiguous once (the LayerNorms then need no copy), and every tower's outputs stay the same bit for bit."""
+    ann = MODELS[name]()
+    x = _inputs(name, ann)
+    cfg = ConversionConfig(timesteps=4, percentile=99.0, max_samples=2000)
+    fixed, plain = convert(ann, [x], cfg, progress=False), convert(ann, [x], cfg, progress=False)
+    hooked = [m for n, m in plain.model.named_modules() if n.endswith("embeddings") and m._forward_hooks]
+    assert hooked
+    for m in hooked:
+        m._forward_hooks.clear()
+    seen: dict[str, list[bool]] = {"fixed": [], "plain": []}
+    for key, snn in (("fixed", fixed), ("plain", plain)):
+        for m in snn.modules():
+            if isinstance(m, GradedUnit) and isinstance(m.fn, nn.LayerNorm):
+                m.register_forward_pre_hook(lambda mod, a, k=key: seen[k].append(a[0].is_contiguous()))
+    a, b = fixed(**x), plain(**x)
+    assert seen["fixed"] and all(seen["fixed"])
+    if name == "siglip":  # a conv patch embedding (SigLIP2's is a Linear, ViT's cat of the cls token copies)
+        assert not all(seen["plain"])  # without the hook the stream keeps the transposed layout
+    for r, g in zip(_outputs(a), _outputs(b), strict=True):
+        assert torch.equal(r, g)
