@@ -7,7 +7,6 @@ Hydra owns the rest of argv, so ``-m`` sweeps, launchers, ``--cfg job``, ``--hel
 
 from __future__ import annotations
 
-import os
 import sys
 from collections.abc import Sequence
 
@@ -107,8 +106,10 @@ def main(argv: Sequence[str] | None = None) -> None:
 
     with signals.installed("spikevla " + " ".join(argv[: 2 if argv[0] == "eval" else 1])):
         stage, rest = resolve(argv)
-        if stage.name == "convert":  # huge-page blocks for the spiking wires; c10 reads this before its
-            os.environ.setdefault("THP_MEM_ALLOC_ENABLE", "1")  # first tensor (snn/alloc.py, docs/convert.md)
+        if stage.name == "convert":  # huge-page blocks for the spiking wires: c10 reads the switch at its
+            from spikevla_cli.snn.alloc import request_huge_pages  # first tensor, so before torch loads
+
+            request_huge_pages()
         from spikevla_cli.stages import hydra_entry  # imported here: hydra/torch load only for real stages
 
         hydra_entry(stage, rest)  # the stage's own overrides (benchmark=...) go after Hydra's flags

@@ -31,10 +31,16 @@ _MMAP_CEILING = 32 * 2**20  # glibc's upper limit for M_MMAP_THRESHOLD on 64-bit
 _done: set[str] = set()
 
 
+def request_huge_pages() -> None:
+    """c10's huge-page switch (above), unless the user set it; takes effect only before the first tensor.
+    Imports nothing heavy, so ``cli.py`` calls it before torch loads."""
+    os.environ.setdefault("THP_MEM_ALLOC_ENABLE", "1")
+
+
 def keep_freed_memory(trim_bytes: int = 2**30, mmap: bool = False, huge_pages: bool = True) -> bool:
     """Apply the settings above (once per process); True if glibc accepted its part."""
     if huge_pages:
-        os.environ.setdefault("THP_MEM_ALLOC_ENABLE", "1")
+        request_huge_pages()
     key = f"{trim_bytes}/{mmap}"
     if key in _done:
         return True

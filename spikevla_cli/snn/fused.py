@@ -5,7 +5,8 @@ running means and their inverse 2 per step (timecode.py, neuron.py). In torch ea
 slot, so a neuron reads and writes its wire ~7T times; the loops here keep each element's state in registers
 and pass over the wire once. Each repeats its torch twin op for op in float32, rounding once where torch's
 kernels fuse a multiply-add, so the numbers are the same bit for bit (tests/snn/test_fused.py checks it); the
-torch code stays the reference and runs wherever these do not (CUDA, other dtypes, an install without numba). Single-threaded, like the benches' one torch thread.
+torch code stays the reference and runs wherever these do not (CUDA, other dtypes, an install without numba).
+Single-threaded, like the benches' one torch thread.
 """
 
 from __future__ import annotations

@@ -148,7 +148,7 @@ class SpikingMatMul(_Recorder):
             # directly (bit for bit the means of their spikes), and the spike wires are never written
             ca, cb = self.neuron_a.decoded(a), self.neuron_b.decoded(b)
             with inside_unit():
-                return tc.fold(telescoped_product(ca, cb)).to(a.dtype)
+                return tc.fold(telescoped_product(ca, cb))
         za, zb = self.neuron_a(a), self.neuron_b(b)
         if ctx is None:
             return torch.matmul(za, zb)
