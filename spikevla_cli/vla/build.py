@@ -17,7 +17,9 @@ from omegaconf import DictConfig, OmegaConf
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.runtime import dtype_of
-from spikevla_cli.vla.model import MlpDownsampleProjector, NavilaVLA, VLAMeta, _dtype_kw, tokens_per_frame
+from spikevla_cli.vla.checkpoint import VLAMeta, _dtype_kw
+from spikevla_cli.vla.model import NavilaVLA
+from spikevla_cli.vla.projector import MlpDownsampleProjector, tokens_per_frame
 from spikevla_cli.vla.prompt import NAVILA_PROMPT
 
 if TYPE_CHECKING:

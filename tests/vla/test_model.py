@@ -9,7 +9,8 @@ import torch
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vla.build import apply_lora, build_vla
-from spikevla_cli.vla.model import MlpDownsampleProjector, NavilaVLA, tokens_per_frame
+from spikevla_cli.vla.model import NavilaVLA
+from spikevla_cli.vla.projector import MlpDownsampleProjector, tokens_per_frame
 from spikevla_cli.vla.prompt import NAVILA_PROMPT, build_ids
 from tests.vla.conftest import TINY
 
