@@ -37,6 +37,13 @@ def dtype_of(name: str) -> torch.dtype:
         raise SpikevlaError(f"dtype={name}: expected one of {sorted(_DTYPES)}") from None
 
 
+def hf_dtype_kwargs(dtype: torch.dtype) -> dict:
+    """``from_pretrained``'s dtype argument for the installed transformers (5 renamed ``torch_dtype`` to ``dtype``)."""
+    import transformers
+
+    return {"dtype" if int(transformers.__version__.split(".")[0]) >= 5 else "torch_dtype": dtype}
+
+
 def seed_everything(seed: int) -> None:
     """Seed Python, NumPy and torch (all devices) so a run is repeatable on the same machine."""
     seed = int(seed)

@@ -19,7 +19,7 @@ import torch
 from torch import nn
 
 from spikevla_cli.errors import SpikevlaError
-from spikevla_cli.runtime import dtype_of
+from spikevla_cli.runtime import dtype_of, hf_dtype_kwargs
 
 if TYPE_CHECKING:
     from transformers.utils import ModelOutput
@@ -90,13 +90,9 @@ def load_pretrained(
             f"{key}: model_type {mtype!r} is not a supported vision tower (siglip, siglip2, vit)"
         )
     _, model_cls = _classes(family)
-    import transformers
-
-    # transformers 5 renamed torch_dtype -> dtype
-    dtype_kw = "dtype" if int(transformers.__version__.split(".")[0]) >= 5 else "torch_dtype"
     try:
         model = model_cls.from_pretrained(
-            source, attn_implementation="eager", local_files_only=offline, **{dtype_kw: dtype_of(dtype)}
+            source, attn_implementation="eager", local_files_only=offline, **hf_dtype_kwargs(dtype_of(dtype))
         )
     except (OSError, ValueError) as e:
         raise SpikevlaError(

@@ -16,8 +16,8 @@ import torch
 from omegaconf import DictConfig, OmegaConf
 
 from spikevla_cli.errors import SpikevlaError
-from spikevla_cli.runtime import dtype_of
-from spikevla_cli.vla.checkpoint import VLAMeta, _dtype_kw
+from spikevla_cli.runtime import dtype_of, hf_dtype_kwargs
+from spikevla_cli.vla.checkpoint import VLAMeta
 from spikevla_cli.vla.model import NavilaVLA
 from spikevla_cli.vla.projector import MlpDownsampleProjector, tokens_per_frame
 from spikevla_cli.vla.prompt import NAVILA_PROMPT
@@ -37,7 +37,9 @@ def _vision(m: Mapping, seed: int, dtype: torch.dtype):
     if v.get("name_or_path"):
         src = str(v["name_or_path"])
         try:  # a SigLIP vision tower or a full SigLIP checkpoint (its vision half is loaded)
-            model = SiglipVisionModel.from_pretrained(src, attn_implementation="sdpa", **_dtype_kw(dtype))
+            model = SiglipVisionModel.from_pretrained(
+                src, attn_implementation="sdpa", **hf_dtype_kwargs(dtype)
+            )
         except (OSError, ValueError) as e:
             raise SpikevlaError(
                 f"model.vision.name_or_path={src}: cannot load ({str(e).splitlines()[0]})"
@@ -57,7 +59,7 @@ def _llm(m: Mapping, tokenizer: PreTrainedTokenizerBase, seed: int, dtype: torch
     if lm.get("name_or_path"):
         src = str(lm["name_or_path"])
         try:
-            return LlamaForCausalLM.from_pretrained(src, attn_implementation="sdpa", **_dtype_kw(dtype))
+            return LlamaForCausalLM.from_pretrained(src, attn_implementation="sdpa", **hf_dtype_kwargs(dtype))
         except (OSError, ValueError) as e:
             raise SpikevlaError(
                 f"model.llm.name_or_path={src}: cannot load ({str(e).splitlines()[0]})"

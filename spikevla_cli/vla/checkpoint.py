@@ -22,6 +22,7 @@ import torch
 from torch import nn
 
 from spikevla_cli.errors import SpikevlaError
+from spikevla_cli.runtime import hf_dtype_kwargs
 from spikevla_cli.vla.projector import MlpDownsampleProjector
 from spikevla_cli.vla.prompt import NAVILA_PROMPT
 
@@ -66,13 +67,6 @@ def _check_meta(meta: VLAMeta, where: str) -> None:
     p = meta.prompt
     if not isinstance(p, str) or p.count("<image>") != 1 or "{history}" not in p or "{instruction}" not in p:
         raise SpikevlaError(f"{where} prompt: needs {{history}}, one <image> and {{instruction}}")
-
-
-def _dtype_kw(dtype: torch.dtype) -> dict:
-    import transformers
-
-    # transformers 5 renamed from_pretrained's torch_dtype -> dtype
-    return {"dtype" if int(transformers.__version__.split(".")[0]) >= 5 else "torch_dtype": dtype}
 
 
 def save(model: nn.Module, out_dir: str | Path, llm_dtype: torch.dtype | None = None) -> Path:
@@ -128,7 +122,7 @@ def load(
     except (TypeError, json.JSONDecodeError) as e:
         raise SpikevlaError(f"{key}={path}: vla.json is malformed ({e})") from None
     _check_meta(meta, f"{key}={path}: vla.json")
-    kw = _dtype_kw(dtype)
+    kw = hf_dtype_kwargs(dtype)
     parts = {}
     for name, loader in (("vision", SiglipVisionModel), ("llm", LlamaForCausalLM)):
         try:

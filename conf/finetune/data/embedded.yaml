@@ -11,7 +11,7 @@ eval_samples: 512             # a fixed random subset of their decision points
 noise: [0.0, 0.2]             # one oracle rollout per level and episode; level = P(random move instead of the label)
 stop_duplicates: 2            # stop samples repeated (NaVILA: RxR stops 5x)
 turn_duplicates: 2            # turn samples repeated: the oracle's labels are ~60 % forward; x2 made the shipped
-                              # checkpoint (closed-loop SR 0.082 vs 0.050 at x1, 0.048 at x3; docs/vla.md)
+                              # checkpoint (closed-loop SR 0.082 vs 0.041 at x1, 0.045 at x3; docs/vla.md)
 mirror: false                 # add a left-right mirrored copy of every sample (frames flipped, left<->right in text)
 max_steps: 500                # primitive steps per rollout (VLN-CE MAX_EPISODE_STEPS)
 cache_dir: ~/.cache/spikevla/vla_sft   # rendered frames + samples, keyed by everything above
