@@ -53,7 +53,7 @@ def sft_tokens_per_s(ckpt: Path, batch: int, steps: int) -> float:
 
 
 def closed_loop(ckpt: Path, steps: int, cached: bool, threads: int) -> dict:
-    from spikevla_cli.vla.agent import VLAAgent
+    from spikevla_cli.vla.evaluate.agent import VLAAgent
     from spikevla_cli.vln.dataset import load_r2r
     from spikevla_cli.vln.embedded.sim import DiscreteSim, SimConfig
 

@@ -73,9 +73,9 @@ def main() -> None:
     torch.set_num_threads(a.threads)
     from hydra import compose, initialize_config_module
 
-    from spikevla_cli.vla import corpus
     from spikevla_cli.vla.model import NavilaVLA
-    from spikevla_cli.vla.sft_dataset import Collator
+    from spikevla_cli.vla.sft import corpus
+    from spikevla_cli.vla.sft.dataset import Collator
 
     with initialize_config_module("spikevla_cli.conf.finetune", version_base=None):
         cfg = compose("finetune", overrides=["progress=false", *a.overrides])

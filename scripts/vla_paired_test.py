@@ -13,7 +13,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from spikevla_cli.errors import SpikevlaError  # noqa: E402
-from spikevla_cli.vla.stats import paired_metric_test, paired_sr_test, read_success  # noqa: E402
+from spikevla_cli.vla.evaluate.stats import paired_metric_test, paired_sr_test, read_success  # noqa: E402
 
 if __name__ == "__main__":
     if len(sys.argv) != 3:

@@ -3,7 +3,7 @@ defaults:
   - /spike_l@spike_l: default  # agent.spike_l.* = conf/spike_l/default.yaml (override e.g. agent.spike_l.merge_window=4)
   - _self_
 name: vla
-_target_: spikevla_cli.vla.agent.VLAAgent
+_target_: spikevla_cli.vla.evaluate.agent.VLAAgent
 checkpoint: data/checkpoints/vla_embedded   # a VLA directory written by `spikevla finetune` (<run dir>/vla) or `spikevla convert target=vla`
 device: ${device}
 instructions: own              # own | shuffled (each episode gets another episode's instruction: the ablation)

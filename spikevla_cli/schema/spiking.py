@@ -1,7 +1,7 @@
 """Schema sections of SpikeVLA: the ``spike_l`` group (conf/spike_l/default.yaml) and the VLA agent's
 conversion keys (``agent.spiking``, ``agent.modules``, ``agent.timesteps``, ``agent.quant``, ...).
 
-Types, ranges and sets only; vla/spiking.py ``settings`` repeats the cross-key rules at run time for callers
+Types, ranges and sets only; vla/spiking/convert.py ``settings`` repeats the cross-key rules at run time for callers
 that bypass the CLI.
 """
 
@@ -45,12 +45,14 @@ class SpikeL(Section):
 class AgentSpikeL(SpikeL):
     """``agent.spike_l``: its ``timesteps`` is ``${..timesteps}``, so a bad T is named as ``agent.timesteps``."""
 
-    timesteps: Int = None  # positive: checked at agent.timesteps (equal to it: vla/spiking.py settings)
+    timesteps: Int = (
+        None  # positive: checked at agent.timesteps (equal to it: vla/spiking/convert.py settings)
+    )
 
 
 class SpikeV(Section):
     """``agent.spike_v``: overrides of Spike-V's conversion keys (snn.* and calibration.* of ``spikevla convert``;
-    unknown keys are refused with the known ones by vla/spiking.py)."""
+    unknown keys are refused with the known ones by vla/spiking/convert.py)."""
 
     num_levels: PosInt = None
     threshold_scale: PosFloat = None

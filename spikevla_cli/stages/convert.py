@@ -104,9 +104,9 @@ def run_vla(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     ones (never on the calibration prompts themselves), save, reload."""
     import copy
 
-    from spikevla_cli.vla import spiking as sp
-    from spikevla_cli.vla.compare import compare, first_logits
+    from spikevla_cli.vla.evaluate.compare import compare, first_logits
     from spikevla_cli.vla.model import NavilaVLA
+    from spikevla_cli.vla.spiking import convert as sp
     from spikevla_cli.vln.benchmark import resolve_path
 
     a = cfg.agent

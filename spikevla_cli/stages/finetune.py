@@ -49,7 +49,7 @@ def check(cfg: DictConfig) -> None:
         from spikevla_cli.vla.actions import check_primitives
 
         check_primitives(cfg.data.sensor.forward_step, cfg.data.sensor.turn_angle, "data.sensor")
-    from spikevla_cli.vla.corpus import dagger_policies
+    from spikevla_cli.vla.sft.corpus import dagger_policies
     from spikevla_cli.vln.benchmark import resolve_path
 
     init, policies = OmegaConf.select(cfg, "model.init"), OmegaConf.select(cfg, "data.dagger.policy")
@@ -71,9 +71,9 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     from accelerate import PartialState
 
     from spikevla_cli.runtime import dtype_of, resolve_device
-    from spikevla_cli.vla import corpus
     from spikevla_cli.vla.build import apply_lora, build_tokenizer, build_vla
-    from spikevla_cli.vla.train import (
+    from spikevla_cli.vla.sft import corpus
+    from spikevla_cli.vla.sft.train import (
         SaveAndStopCallback,
         TrackerCallback,
         VLATrainer,
@@ -137,7 +137,7 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
     args = training_args(cfg.train, out_dir, device.type, str(cfg.precision),
                          bool(cfg.progress), int(cfg.seed))  # fmt: skip
     saver = SaveAndStopCallback(cfg.train.get("save_every_s"), cfg.train.get("max_wall_s"))
-    from spikevla_cli.vla.sft_dataset import Collator
+    from spikevla_cli.vla.sft.dataset import Collator
 
     trainer = VLATrainer(model=vla, args=args, train_dataset=train_ds, eval_dataset=eval_ds,
                          data_collator=Collator(tok.pad_token_id), compute_metrics=action_metrics, processing_class=tok,

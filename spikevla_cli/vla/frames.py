@@ -1,9 +1,12 @@
-"""Frames as the VLA sees them: uint8 RGB resized (bilinear, antialiased) and normalised for SigLIP.
+"""Frames as the VLA sees them: uint8 RGB resized (bilinear, antialiased) and normalised for SigLIP, and their
+visual tokens through a per-episode cache.
 
 One resize for the SFT cache, the closed loop and calibration, so training and evaluation see identical pixels.
 """
 
 from __future__ import annotations
+
+from collections.abc import Callable, Sequence
 
 import numpy as np
 import torch
@@ -30,3 +33,18 @@ def resize_uint8(frame: np.ndarray | torch.Tensor, size: int) -> torch.Tensor:
     if t.shape[-1] != size or t.shape[-2] != size:
         t = F.interpolate(t, size=(size, size), mode="bilinear", antialias=True, align_corners=False)
     return (t[0].permute(1, 2, 0) * 255.0).round().clamp(0, 255).to(torch.uint8)
+
+
+def visual_tokens(
+    idx: list[int], frames: Sequence, cache: dict, encode: Callable, black: Callable
+) -> tuple[torch.Tensor, int]:
+    """Visual tokens ``(len(idx), T, D)`` of frames ``idx`` (``-1``: ``black()``), with the number of tower calls.
+
+    ``cache`` maps a frame index to its tokens; the frames never seen go through ``encode`` in one call, so each
+    frame of an episode is encoded once (the closed-loop agent and the DAgger policy share this).
+    """
+    todo = sorted({i for i in idx if i >= 0 and i not in cache})
+    if todo:
+        out = encode(torch.stack([torch.as_tensor(frames[i]) for i in todo]))
+        cache.update(zip(todo, out, strict=True))
+    return torch.stack([cache[i] if i >= 0 else black() for i in idx]), len(todo)

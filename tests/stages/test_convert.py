@@ -162,7 +162,7 @@ def test_target_vla_converts_the_shipped_vla_and_compares_on_held_out_prompts(
     args = ["convert", "target=vla", *cal, "holdout_episodes=1"]
     assert run_cli([*args, *cli_overrides]) == 0
     assert len(list((tmp_path / "cache").iterdir())) == 1
-    from spikevla_cli.vla import spiking as sp
+    from spikevla_cli.vla.spiking import convert as sp
 
     def no_conversion(*a, **k):
         raise AssertionError("eval converted again instead of loading the cache")

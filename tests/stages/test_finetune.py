@@ -101,8 +101,8 @@ def test_bad_input_is_one_line_through_the_cli(cli_overrides, capsys) -> None:
 def test_bad_values_are_rejected_before_compute(override: str, message: str) -> None:
     from spikevla_cli.errors import SpikevlaError
     from spikevla_cli.stages.finetune import check
-    from spikevla_cli.vla.corpus import load_data
-    from spikevla_cli.vla.train import resolve_resume
+    from spikevla_cli.vla.sft.corpus import load_data
+    from spikevla_cli.vla.sft.train import resolve_resume
 
     cfg = _compose([override])
     with pytest.raises(SpikevlaError, match=message.replace("[", r"\[")):
@@ -113,7 +113,7 @@ def test_bad_values_are_rejected_before_compute(override: str, message: str) -> 
 
 def test_vlnce_annotation_errors(tmp_path: Path) -> None:
     from spikevla_cli.errors import SpikevlaError
-    from spikevla_cli.vla.vlnce_data import load_annotations
+    from spikevla_cli.vla.sft.vlnce import load_annotations
 
     (tmp_path / "train.json").write_text(json.dumps([{"q": "go", "a": "fly away", "frames": ["a.png"]}]))
     with pytest.raises(SpikevlaError, match="record 0 answer 'fly away' is not an action sentence"):

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from spikevla_cli.vla.sft_dataset import Collator, SFTDataset
+from spikevla_cli.vla.sft.dataset import Collator, SFTDataset
 
 _SPEC = importlib.util.spec_from_file_location(
     "vla_diagnose", Path(__file__).resolve().parents[2] / "scripts" / "vla_diagnose.py"

@@ -17,7 +17,7 @@ max_steps: 500                # primitive steps per rollout (VLN-CE MAX_EPISODE_
 cache_dir: ~/.cache/spikevla/vla_sft   # rendered frames + samples, keyed by everything above
 shard_episodes: 250           # rollouts per cache shard (an interrupted build resumes at the shard)
 render_workers: 2             # processes rendering shards (same cache for any count; not part of the cache key)
-dagger:                       # DAgger round (vla/dagger.py): a trained VLA drives, the oracle labels every state
+dagger:                       # DAgger round (vla/sft/dagger.py): a trained VLA drives, the oracle labels every state
   policy: null                # a vla/ dir of an earlier finetune run (use model.init= the same dir); null: no round;
                               # a list [<r0>/vla,<r1>/vla]: every listed policy's rollouts, aggregated (DAgger proper)
   episodes: 1000              # first N train episodes rolled out by the policy (one rollout each)

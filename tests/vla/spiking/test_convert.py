@@ -1,4 +1,4 @@
-"""SpikeVLA wiring (vla/spiking.py, vla/meter.py): settings errors, Spike-V + Spike-L conversion of the VLA,
+"""SpikeVLA wiring (vla/spiking/convert.py, vla/evaluate/meter.py): settings errors, Spike-V + Spike-L conversion of the VLA,
 the module ablation, INT4 baselines, energy by module, saving/reloading and the conversion cache."""
 
 from __future__ import annotations
@@ -10,10 +10,10 @@ import pytest
 import torch
 
 from spikevla_cli.errors import SpikevlaError
-from spikevla_cli.vla import spiking as sp
-from spikevla_cli.vla.compare import first_logits
-from spikevla_cli.vla.meter import VLAMeter
+from spikevla_cli.vla.evaluate.compare import first_logits
+from spikevla_cli.vla.evaluate.meter import VLAMeter
 from spikevla_cli.vla.prompt import build_ids
+from spikevla_cli.vla.spiking import convert as sp
 
 SHIPPED = "data/checkpoints/vla_embedded"
 
@@ -202,8 +202,9 @@ def test_prepare_caches_the_conversion_by_checkpoint_and_settings(tiny_vla, tmp_
 
 
 def test_spiking_agent_runs_closed_loop_steps_and_logs_energy_by_module(tiny_ckpt, monkeypatch) -> None:
-    from spikevla_cli.vla.agent import VLAAgent
-    from tests.vla.test_agent import _episode, _obs
+    from tests.vla.evaluate.test_agent import _episode, _obs
+
+    from spikevla_cli.vla.evaluate.agent import VLAAgent
 
     monkeypatch.setattr(sp, "calibration_samples", lambda vla, cal, split=None: samples(vla, 2))
     agent = VLAAgent(str(tiny_ckpt), spiking=True, cache_dir=None)

@@ -2,7 +2,7 @@
 
 Per prompt (frames + instruction of held-out *train* episodes, never the evaluated split): the next-token
 logits at the answer's first position (relative MSE against the ANN's), whether the greedy answers agree, and
-the energy of one query (tower + projector for the frames, LLM prefill + decoding) by vla/meter.py.
+the energy of one query (tower + projector for the frames, LLM prefill + decoding) by vla/evaluate/meter.py.
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING
 
 import torch
 
-from spikevla_cli.vla.meter import VLAMeter
+from spikevla_cli.vla.evaluate.meter import VLAMeter
 
 if TYPE_CHECKING:
     from spikevla_cli.vla.model import NavilaVLA

@@ -22,7 +22,7 @@ import torch
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vla.actions import NavAction, parse_action
-from spikevla_cli.vla.agent import visual_tokens
+from spikevla_cli.vla.frames import visual_tokens
 from spikevla_cli.vla.prompt import build_ids, history_indices
 
 if TYPE_CHECKING:

@@ -28,7 +28,7 @@ _MIRROR_KIND = np.array([KINDS.index(MIRRORED.get(k, k)) for k in KINDS])  # kin
 
 
 class SFTDataset(torch.utils.data.Dataset):
-    """Samples of :func:`~spikevla_cli.vla.sft_data.load_shards`; item = one decision point."""
+    """Samples of :func:`~spikevla_cli.vla.sft.cache.load_shards`; item = one decision point."""
 
     def __init__(self, frames: list[np.ndarray], samples: dict, instructions: Sequence[str], vla: NavilaVLA,
                  stop_duplicates: int = 1, limit: int | None = None, seed: int = 0,

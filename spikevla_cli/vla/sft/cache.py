@@ -5,7 +5,7 @@ the label is the oracle's next primitive merged with its identical successors (2
 the look-ahead runs the oracle itself, so the label is what the oracle would do); the sample is the frame history
 up to that point. Rollouts with ``noise > 0`` execute a random one-primitive move instead of the label with that
 probability (labels stay the oracle's), so the data covers states off the oracle path (closed-loop drift).
-``policy(seen, episode)`` replaces the random move by a model's action: a DAgger round (vla/dagger.py).
+``policy(seen, episode)`` replaces the random move by a model's action: a DAgger round (vla/sft/dagger.py).
 
 Cache layout (``<cache_dir>/<key>/``): ``shard_XXXX/{frames.u8, samples.npz, done}``, one shard per
 ``shard_episodes`` episodes; a finished shard is never rendered again, so an interrupted build resumes.
@@ -174,7 +174,7 @@ def build_cache(
     ``workers > 1`` renders shards in that many spawned processes (``sim_factory`` must pickle, e.g. a
     ``functools.partial``; each worker has its own simulator); every shard
     is seeded by its index, so the cache is byte-identical for any number of workers. A DAgger ``policy``
-    must pickle too (:class:`~spikevla_cli.vla.dagger.DaggerPolicy` loads its model in each worker).
+    must pickle too (:class:`~spikevla_cli.vla.sft.dagger.DaggerPolicy` loads its model in each worker).
     """
     from tqdm import tqdm
 

@@ -32,7 +32,7 @@ from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.snn.converter import ConversionConfig
 from spikevla_cli.snn.spike_l import SpikeLConfig
 from spikevla_cli.snn.spike_l.quant import METHODS as QUANT_METHODS
-from spikevla_cli.vla.calib import calibration_samples, llm_batches
+from spikevla_cli.vla.spiking.calib import calibration_samples, llm_batches
 
 if TYPE_CHECKING:
     from spikevla_cli.vla.model import NavilaVLA

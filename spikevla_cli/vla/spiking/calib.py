@@ -1,4 +1,4 @@
-"""Calibration prompts of SpikeVLA (vla/spiking.py): frames + instruction of *train* episodes, never the
+"""Calibration prompts of SpikeVLA (vla/spiking/convert.py): frames + instruction of *train* episodes, never the
 evaluated split, as ``[{"frames": (F, S, S, 3) uint8, "ids": prompt ids, "episode": k}]``, and the LLM
 calibration batches built from them (``inputs_embeds`` with the frames' tokens, ``modality_mask``).
 """
@@ -23,7 +23,7 @@ def calibration_samples(
     """[{"frames": (F, S, S, 3) uint8, "ids": prompt ids, "episode": k}] from ground-truth replays of the first
     ``calibration.episodes`` (+ ``extra`` held-out ones, ``episode`` >= episodes) train episodes."""
     from spikevla_cli.vla.prompt import build_ids
-    from spikevla_cli.vla.sft_data import replay
+    from spikevla_cli.vla.sft.cache import replay
     from spikevla_cli.vln.benchmark import resolve_path
     from spikevla_cli.vln.dataset import load_r2r
     from spikevla_cli.vln.embedded.sim import DiscreteSim, SimConfig
@@ -67,7 +67,7 @@ def _annotation_samples(vla: NavilaVLA, cal: Mapping, extra: int) -> list[dict]:
     """``agent.calibration.annotations=<dir>``: the first records of ``<dir>/<calibration.annotation_file>``
     (data=vlnce's schema: q, a, frames), ``samples_per_episode`` records per "episode"."""
     from spikevla_cli.vla.prompt import build_ids, history_indices
-    from spikevla_cli.vla.vlnce_data import VLNCEDataset, load_annotations
+    from spikevla_cli.vla.sft.vlnce import VLNCEDataset, load_annotations
 
     per, n = int(cal.get("samples_per_episode", 4)), int(cal.get("episodes", 8)) + int(extra)
     root = cal["annotations"]

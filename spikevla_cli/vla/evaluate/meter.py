@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING
 import torch
 
 from spikevla_cli.energy import dense_macs, load_preset, memory_mb
-from spikevla_cli.vla.spiking import SpikingTower
+from spikevla_cli.vla.spiking.convert import SpikingTower
 
 if TYPE_CHECKING:
     from spikevla_cli.vla.model import NavilaVLA

@@ -4,7 +4,7 @@
 and/or larger train sets made with ``scripts/gen_embedded_vln.py``), rolled out and rendered into the SFT
 cache; the eval samples come from ``data.eval_dir``/``data.eval_split`` (the committed val_unseen).
 ``data=vlnce``: NaVILA's annotation files (``frames``, ``q``, ``a``) over frames rendered from R2R-CE/RxR-CE
-(see :mod:`spikevla_cli.vla.vlnce_data`).
+(see :mod:`spikevla_cli.vla.sft.vlnce`).
 """
 
 from __future__ import annotations
@@ -21,8 +21,8 @@ from spikevla_cli.vla.actions import ALL_ACTIONS
 
 if TYPE_CHECKING:
     from spikevla_cli.vla.model import NavilaVLA
-    from spikevla_cli.vla.sft_dataset import SFTDataset
-    from spikevla_cli.vla.vlnce_data import VLNCEDataset
+    from spikevla_cli.vla.sft.dataset import SFTDataset
+    from spikevla_cli.vla.sft.vlnce import VLNCEDataset
 
 
 @dataclass
@@ -87,7 +87,7 @@ def _embedded(
 def load_data(data: DictConfig) -> tuple[EpisodeSet, EpisodeSet | None]:
     """(train set, eval set or None) for ``data.name``."""
     if data.name == "vlnce":
-        from spikevla_cli.vla.vlnce_data import load_annotations
+        from spikevla_cli.vla.sft.vlnce import load_annotations
 
         train = EpisodeSet(annotations=load_annotations(data.root, data.train_file, data.episodes))
         ev = (
@@ -132,7 +132,7 @@ def _dagger_jobs(cfg: DictConfig, episodes: EpisodeSet) -> list[tuple]:
     dg = cfg.data.get("dagger")
     if not dg:
         return []
-    from spikevla_cli.vla.dagger import DaggerPolicy, fingerprint
+    from spikevla_cli.vla.sft.dagger import DaggerPolicy, fingerprint
     from spikevla_cli.vln.benchmark import resolve_path
 
     jobs = []
@@ -168,16 +168,16 @@ def sft_dataset(
     cfg: DictConfig, episodes: EpisodeSet, vla: NavilaVLA, train: bool
 ) -> SFTDataset | VLNCEDataset:
     """The SFT dataset of a split; embedded episodes are rendered into the cache first (once)."""
-    from spikevla_cli.vla.sft_dataset import SFTDataset
+    from spikevla_cli.vla.sft.dataset import SFTDataset
 
     d = cfg.data
     if d.name == "vlnce":
-        from spikevla_cli.vla.vlnce_data import VLNCEDataset
+        from spikevla_cli.vla.sft.vlnce import VLNCEDataset
 
         return VLNCEDataset(episodes.annotations, d.root, vla, *_augment(d, train))
     from functools import partial
 
-    from spikevla_cli.vla.sft_data import build_cache, load_shards
+    from spikevla_cli.vla.sft.cache import build_cache, load_shards
     from spikevla_cli.vln.embedded.sim import DiscreteSim, SimConfig
 
     s = d.sensor

@@ -7,13 +7,13 @@ frame tokens come from a per-episode cache, so each frame goes through the visio
 whose primitives are queued and drained without re-querying (NaVILA's evaluator). Unparseable answers take
 the parser's deterministic fallback and are counted in ``invalid_actions``. ``agent.spiking=true`` evaluates
 SpikeVLA (Spike-V tower and/or Spike-L LLM, ``agent.modules``), ``agent.quant`` the INT4 baselines
-(vla/spiking.py). Energy per episode by module, ANN and spiking alike: vla/meter.py.
+(vla/spiking/convert.py). Energy per episode by module, ANN and spiking alike: vla/evaluate/meter.py.
 """
 
 from __future__ import annotations
 
 import logging
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -21,6 +21,7 @@ import torch
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vla.actions import STOP, parse_action
+from spikevla_cli.vla.frames import visual_tokens
 from spikevla_cli.vla.prompt import build_ids, history_indices
 
 if TYPE_CHECKING:
@@ -28,21 +29,6 @@ if TYPE_CHECKING:
     from spikevla_cli.vln.dataset import VLNEpisode
 
 log = logging.getLogger(__name__)
-
-
-def visual_tokens(
-    idx: list[int], frames: Sequence, cache: dict, encode: Callable, black: Callable
-) -> tuple[torch.Tensor, int]:
-    """Visual tokens ``(len(idx), T, D)`` of frames ``idx`` (``-1``: ``black()``), with the number of tower calls.
-
-    ``cache`` maps a frame index to its tokens; the frames never seen go through ``encode`` in one call, so each
-    frame of an episode is encoded once (the closed-loop agent and the DAgger policy share this).
-    """
-    todo = sorted({i for i in idx if i >= 0 and i not in cache})
-    if todo:
-        out = encode(torch.stack([torch.as_tensor(frames[i]) for i in todo]))
-        cache.update(zip(todo, out, strict=True))
-    return torch.stack([cache[i] if i >= 0 else black() for i in idx]), len(todo)
 
 
 class VLAAgent:
@@ -59,8 +45,8 @@ class VLAAgent:
                  calibration: Mapping | None = None, cache_dir: str | None = None,
                  stop_bias: float = 0.0) -> None:  # fmt: skip
         from spikevla_cli.runtime import resolve_device
-        from spikevla_cli.vla import spiking as sp
-        from spikevla_cli.vla.meter import VLAMeter
+        from spikevla_cli.vla.evaluate.meter import VLAMeter
+        from spikevla_cli.vla.spiking import convert as sp
 
         settings = sp.settings(spiking, modules, timesteps, spike_l, spike_v, quant, calibration)
         if instructions not in ("own", "shuffled"):
@@ -153,7 +139,7 @@ class VLAAgent:
 
     # ---- energy -----------------------------------------------------------------------------------------
     def episode_energy_j(self) -> float:
-        """Inference energy of the episode so far (vision + projector + language; see vla/meter.py)."""
+        """Inference energy of the episode so far (vision + projector + language; see vla/evaluate/meter.py)."""
         return self.meter.energy()["energy_j"]
 
     def episode_stats(self) -> dict:
@@ -174,7 +160,7 @@ def llm_macs(llm: torch.nn.Module, tokens: int, past: int = 0) -> int:
 
     Every ``nn.Linear`` of the decoder (q/k/v/o, gate/up/down) per new token, attention ``q k^T`` and ``a v``
     (``2 * layers * tokens * (past + tokens) * hidden``, SDPA counted unmasked as torch's FlopCounter does) and the
-    LM head once. Equal to :func:`spikevla_cli.energy.dense_macs` of the same call (tests/vla/test_agent.py).
+    LM head once. Equal to :func:`spikevla_cli.energy.dense_macs` of the same call (tests/vla/evaluate/test_agent.py).
     """
     base = llm.get_base_model() if hasattr(llm, "get_base_model") else llm
     linear = sum(

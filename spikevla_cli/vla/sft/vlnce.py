@@ -46,7 +46,7 @@ def load_annotations(root: str | Path | None, name: str, limit: int | None = Non
 
 
 class VLNCEDataset(torch.utils.data.Dataset):
-    """Records of :func:`load_records`; duplication and mirroring as :class:`~spikevla_cli.vla.sft_dataset.SFTDataset`."""
+    """Records of :func:`load_records`; duplication and mirroring as :class:`~spikevla_cli.vla.sft.dataset.SFTDataset`."""
 
     def __init__(
         self, records: list[dict], root: str | Path, vla: NavilaVLA, stop_duplicates: int = 1,

@@ -11,13 +11,13 @@ import torch
 
 from spikevla_cli.errors import SpikevlaError
 from spikevla_cli.vla.actions import parse_action
-from spikevla_cli.vla.dagger import DaggerPolicy, fingerprint
 from spikevla_cli.vla.prompt import build_ids, history_indices
-from spikevla_cli.vla.sft_data import build_cache, load_shards, oracle_action, rollout
+from spikevla_cli.vla.sft.cache import build_cache, load_shards, oracle_action, rollout
+from spikevla_cli.vla.sft.dagger import DaggerPolicy, fingerprint
 from spikevla_cli.vln.dataset import load_r2r
 from spikevla_cli.vln.embedded.sim import DiscreteSim, SimConfig
 
-DATA = Path(__file__).resolve().parents[2] / "data" / "vln" / "embedded"
+DATA = Path(__file__).resolve().parents[3] / "data" / "vln" / "embedded"
 
 
 @pytest.fixture(scope="module")
@@ -115,7 +115,7 @@ def test_a_list_of_policies_aggregates_every_rounds_rollouts(tiny_vla, tiny_ckpt
 
     from omegaconf import OmegaConf
 
-    from spikevla_cli.vla.corpus import _dagger_jobs, dagger_policies
+    from spikevla_cli.vla.sft.corpus import _dagger_jobs, dagger_policies
 
     other = tiny_vla
     with torch.no_grad():

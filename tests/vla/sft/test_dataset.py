@@ -7,7 +7,7 @@ import torch
 
 from spikevla_cli.vla.actions import KINDS
 from spikevla_cli.vla.prompt import IGNORE, IMAGE_ID
-from spikevla_cli.vla.sft_dataset import Collator, SFTDataset
+from spikevla_cli.vla.sft.dataset import Collator, SFTDataset
 
 
 def _samples(kinds: list[int]) -> dict:

@@ -12,7 +12,7 @@ import pytest
 from transformers import TrainerControl
 
 from spikevla_cli.errors import SpikevlaError
-from spikevla_cli.vla.train import SaveAndStopCallback, TrackerCallback, action_metrics, resolve_resume
+from spikevla_cli.vla.sft.train import SaveAndStopCallback, TrackerCallback, action_metrics, resolve_resume
 
 
 def test_accuracy_overall_and_per_kind() -> None:
@@ -85,8 +85,8 @@ def test_tied_embeddings_checkpoint_and_resume(tokenizer, tmp_path) -> None:
     import torch
 
     from spikevla_cli.vla.build import build_vla
-    from spikevla_cli.vla.sft_dataset import Collator, SFTDataset
-    from spikevla_cli.vla.train import VLATrainer, training_args, unique_tensors
+    from spikevla_cli.vla.sft.dataset import Collator, SFTDataset
+    from spikevla_cli.vla.sft.train import VLATrainer, training_args, unique_tensors
     from tests.vla.conftest import TINY
 
     spec = copy.deepcopy(TINY)

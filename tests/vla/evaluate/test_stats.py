@@ -7,7 +7,7 @@ import json
 import pytest
 
 from spikevla_cli.errors import SpikevlaError
-from spikevla_cli.vla.stats import paired_sr_test, read_success
+from spikevla_cli.vla.evaluate.stats import paired_sr_test, read_success
 
 
 def test_mcnemar_exact_values() -> None:
@@ -33,7 +33,7 @@ def test_only_common_episodes_count_and_bad_files(tmp_path) -> None:
 
 
 def test_wilcoxon_on_a_continuous_metric_detects_a_consistent_shift() -> None:
-    from spikevla_cli.vla.stats import paired_metric_test
+    from spikevla_cli.vla.evaluate.stats import paired_metric_test
 
     a = {str(i): 0.5 + 0.01 * i for i in range(20)}
     b = {k: v - 0.1 for k, v in a.items()}  # every pair differs by the same sign

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from spikevla_cli.errors import SpikevlaError
-from spikevla_cli.vla.agent import VLAAgent
+from spikevla_cli.vla.evaluate.agent import VLAAgent
 from spikevla_cli.vln.dataset import VLNEpisode
 
 
@@ -86,7 +86,7 @@ def test_llm_macs_formula_equals_the_flop_counter(tiny_vla) -> None:
     import torch
 
     from spikevla_cli.energy import dense_macs
-    from spikevla_cli.vla.agent import llm_macs
+    from spikevla_cli.vla.evaluate.agent import llm_macs
 
     llm = tiny_vla.llm
     x = torch.randint(0, 50, (1, 23))

@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 
 from spikevla_cli.vla.actions import merge_primitives
-from spikevla_cli.vla.sft_data import build_cache, load_shards, oracle_action, replay, rollout
+from spikevla_cli.vla.sft.cache import build_cache, load_shards, oracle_action, replay, rollout
 from spikevla_cli.vln.dataset import load_r2r
 from spikevla_cli.vln.embedded.sim import DiscreteSim, SimConfig
 
-DATA = Path(__file__).resolve().parents[2] / "data" / "vln" / "embedded"
+DATA = Path(__file__).resolve().parents[3] / "data" / "vln" / "embedded"
 
 
 @pytest.fixture(scope="module")

@@ -7,7 +7,7 @@ from PIL import Image
 
 from spikevla_cli.vla.actions import KINDS
 from spikevla_cli.vla.prompt import IGNORE
-from spikevla_cli.vla.vlnce_data import VLNCEDataset
+from spikevla_cli.vla.sft.vlnce import VLNCEDataset
 
 
 def test_records_are_duplicated_and_mirrored(tiny_vla, tmp_path) -> None:
