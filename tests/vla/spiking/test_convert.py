@@ -202,9 +202,8 @@ def test_prepare_caches_the_conversion_by_checkpoint_and_settings(tiny_vla, tmp_
 
 
 def test_spiking_agent_runs_closed_loop_steps_and_logs_energy_by_module(tiny_ckpt, monkeypatch) -> None:
-    from tests.vla.evaluate.test_agent import _episode, _obs
-
     from spikevla_cli.vla.evaluate.agent import VLAAgent
+    from tests.vla.evaluate.test_agent import _episode, _obs
 
     monkeypatch.setattr(sp, "calibration_samples", lambda vla, cal, split=None: samples(vla, 2))
     agent = VLAAgent(str(tiny_ckpt), spiking=True, cache_dir=None)
