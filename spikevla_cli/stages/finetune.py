@@ -78,6 +78,8 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
         TrackerCallback,
         VLATrainer,
         action_metrics,
+        finished_step,
+        load_finished,
         resolve_resume,  # fmt: skip
         training_args,
     )
@@ -144,7 +146,10 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
                          callbacks=[TrackerCallback(tracker), saver])  # fmt: skip
     saver.install()
     try:
-        trainer.train(resume_from_checkpoint=resume)
+        if finished_step(resume, cfg.train.max_steps) is None:
+            trainer.train(resume_from_checkpoint=resume)
+        else:  # the checkpoint is at train.max_steps: export it as it is (HF would train one step more)
+            load_finished(trainer, resume)
     finally:
         saver.uninstall()
     if saver.stop_signal is not None:  # the checkpoint is written; the run ends KILLED, exit 128 + signum

@@ -150,6 +150,22 @@ def test_smoke_run_then_resume_with_the_same_step_counter(cli_overrides, tmp_pat
         )
     ]
     assert steps == [6]
+    # resumed at its own train.max_steps: nothing is trained (HF's loop alone would take a 7th step), the export
+    # is checkpoint-6 exactly
+    import torch
+
+    from spikevla_cli.vla.model import NavilaVLA
+
+    over3 = [o.replace("/run", "/run3") for o in cli_overrides]
+    assert (
+        run_cli(["finetune", "train.max_steps=6", f"train.resume={tmp_path / 'run2'}", *SMALL, *over3]) == 0
+    )
+    assert not (tmp_path / "run3" / "checkpoints").exists() or not any(
+        (tmp_path / "run3" / "checkpoints").iterdir()
+    )
+    a = NavilaVLA.from_pretrained(tmp_path / "run2" / "vla").state_dict()
+    b = NavilaVLA.from_pretrained(tmp_path / "run3" / "vla").state_dict()
+    assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
 
 
 @pytest.mark.slow

@@ -200,6 +200,28 @@ def resolve_resume(resume: str | Path | None) -> str | None:
     raise SpikevlaError(f"train.resume={resume}: no checkpoint (checkpoint-*/trainer_state.json) found there")
 
 
+def finished_step(resume: str | None, max_steps: int | None) -> int | None:
+    """The step of ``resume`` if it has already reached ``train.max_steps`` (None: there is training left).
+
+    HF Trainer's loop takes one optimizer step past such a checkpoint before it checks ``max_steps``, so a resumed
+    run that should only export would change the weights; :func:`load_finished` is used instead.
+    """
+    import json
+
+    if not resume or max_steps is None:
+        return None
+    step = int(json.loads((Path(resume) / "trainer_state.json").read_text())["global_step"])
+    return step if step >= int(max_steps) else None
+
+
+def load_finished(trainer: Trainer, resume: str) -> None:
+    """Weights and state of a finished checkpoint, loaded as ``trainer.train(resume_from_checkpoint=)`` would."""
+    from transformers import TrainerState
+
+    trainer._load_from_checkpoint(resume)  # HF's own loader: full weights, safetensors or bin, LoRA adapters
+    trainer.state = TrainerState.load_from_json(str(Path(resume) / "trainer_state.json"))
+
+
 def _incomplete(ckpt: Path) -> str | None:
     """Why HF Trainer could not resume from ``ckpt`` (None: it can)."""
     import json

@@ -120,3 +120,12 @@ def test_tied_embeddings_checkpoint_and_resume(tokenizer, tmp_path) -> None:
     back = NavilaVLA.from_pretrained(vla.save_pretrained(tmp_path / "vla"))
     assert back.llm.lm_head.weight.data_ptr() == back.llm.model.embed_tokens.weight.data_ptr()
     assert torch.equal(back.llm.lm_head.weight, llm.lm_head.weight)
+
+
+def test_finished_step_is_the_checkpoint_step_once_max_steps_is_reached(tmp_path) -> None:
+    from spikevla_cli.vla.sft.train import finished_step
+
+    (tmp_path / "trainer_state.json").write_text('{"global_step": 6}')
+    assert finished_step(str(tmp_path), 6) == 6 and finished_step(str(tmp_path), 4) == 6
+    assert finished_step(str(tmp_path), 7) is None
+    assert finished_step(None, 6) is None and finished_step(str(tmp_path), None) is None
