@@ -161,7 +161,7 @@ def run(cfg: DictConfig, tracker: TrackedRun) -> dict[str, float]:
         ev = trainer.evaluate()
         metrics.update({k.replace("eval_", "eval/").replace("action_accuracy_", "action_accuracy/"): float(v)
                         for k, v in ev.items() if isinstance(v, (int, float)) and "runtime" not in k
-                        and "per_second" not in k})  # fmt: skip
+                        and "per_second" not in k and "preparation_time" not in k})  # fmt: skip
     if state.is_main_process:
         out = vla.save_pretrained(out_dir / "vla")
         tracker.log_metrics(metrics, step=trainer.state.global_step)
