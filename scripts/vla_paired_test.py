@@ -2,6 +2,12 @@
 plus Wilcoxon signed-rank p-values of the per-episode nDTW and NE (behaviour changes without successes).
 
 python scripts/vla_paired_test.py outputs/eval_vla/episodes.jsonl outputs/eval_vla_shuffled/episodes.jsonl
+python scripts/vla_paired_test.py --table "ANN=<ann>/episodes.jsonl" "SpikeVLA T=16=<run>/episodes.jsonl" ...
+
+Two files: one JSON line. ``--table``: the first file is the reference (the ANN); one markdown row per file
+(``label=path``) with its means, energy per episode and its ratio to the reference's (per episode and per step:
+the mean over episodes of row J/step / reference J/step), ACE, firing rates, the episodes whose whole action
+sequence equals the reference's, and the paired tests against the reference (docs/spike_l.md's tab:vlt table).
 """
 
 from __future__ import annotations
@@ -15,15 +21,56 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from spikevla_cli.errors import SpikevlaError  # noqa: E402
 from spikevla_cli.vla.evaluate.stats import paired_metric_test, paired_sr_test, read_success  # noqa: E402
 
-if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
+COLUMNS = "| row | NE | OS | SR | SPL | nDTW | Mem (MB) | Energy (J/ep) | × ANN | J/step × ANN | ACE (1e9/ep) | " \
+          "FR vision | FR language | same actions | SR p vs ANN | NE p | nDTW p |"  # fmt: skip
+
+
+def paired(a: str, b: str) -> dict[str, float]:
+    out = paired_sr_test(read_success(a), read_success(b))
+    for key in ("ndtw", "ne"):
+        m = paired_metric_test(read_success(a, key), read_success(b, key))
+        out.update({f"{key}_a": m["mean_a"], f"{key}_b": m["mean_b"], f"{key}_p_value": m["p_value"]})
+    return out
+
+
+def _records(path: str) -> dict[str, dict]:
     try:
-        a, b = sys.argv[1], sys.argv[2]
-        out = paired_sr_test(read_success(a), read_success(b))
-        for key in ("ndtw", "ne"):
-            m = paired_metric_test(read_success(a, key), read_success(b, key))
-            out.update({f"{key}_a": m["mean_a"], f"{key}_b": m["mean_b"], f"{key}_p_value": m["p_value"]})
-        print(json.dumps(out))
+        return {str(r["episode_id"]): r for r in map(json.loads, Path(path).read_text().splitlines()) if r}
+    except (OSError, json.JSONDecodeError, KeyError) as e:
+        raise SpikevlaError(f"{path}: not an episodes.jsonl of spikevla eval ({e})") from None
+
+
+def table_row(label: str, path: str, ref: str) -> str:
+    """One markdown row of ``path`` against the reference evaluation ``ref`` on their common episodes."""
+    rows, base = _records(path), _records(ref)
+    ids = sorted(set(rows) & set(base))
+    mean = lambda k, d=rows: sum(float(d[i][k]) for i in ids) / len(ids)  # noqa: E731
+    fr = lambda k: f"{mean(k):.3f}" if k in rows[ids[0]] else "-"  # noqa: E731
+    per_step = sum(
+        (rows[i]["energy_j"] / rows[i]["steps"]) / (base[i]["energy_j"] / base[i]["steps"]) for i in ids
+    )
+    same = sum(rows[i]["actions"] == base[i]["actions"] for i in ids)
+    t = paired(path, ref)
+    cells = [label, f"{mean('ne'):.2f}", f"{mean('oracle_success'):.3f}", f"{mean('success'):.3f}",
+             f"{mean('spl'):.3f}", f"{mean('ndtw'):.3f}", f"{mean('mem_mb'):.2f}", f"{mean('energy_j'):.4f}",
+             f"{mean('energy_j') / mean('energy_j', base):.2f}", f"{per_step / len(ids):.2f}",
+             f"{mean('ace') / 1e9:.0f}", fr("firing_rate/vision"), fr("firing_rate/language"), str(same),
+             f"{t['p_value']:.2g} ({t['only_a']:.0f} vs {t['only_b']:.0f})", f"{t['ne_p_value']:.2g}",
+             f"{t['ndtw_p_value']:.2g}"]  # fmt: skip
+    return "| " + " | ".join(cells) + " |"
+
+
+if __name__ == "__main__":
+    args = sys.argv[1:]
+    try:
+        if args[:1] == ["--table"] and len(args) >= 2:
+            pairs = [a.rsplit("=", 1) if "=" in a else [Path(a).parent.name, a] for a in args[1:]]
+            print(COLUMNS + "\n|---|" + "---:|" * (COLUMNS.count("|") - 2))
+            for label, path in pairs:
+                print(table_row(label, path, pairs[0][1]))
+        elif len(args) == 2:
+            print(json.dumps(paired(args[0], args[1])))
+        else:
+            sys.exit(__doc__)
     except SpikevlaError as e:
         sys.exit(f"vla_paired_test: error: {e}")

@@ -107,4 +107,5 @@ class ConvertConfig(StageConfig):
     target: Literal["tower", "vla"] = None
     holdout_episodes: PosInt = None
     spike_l: SpikeL = None
-    agent: Agent = None  # target=vla: the VLA agent's keys (conf/agent/vla.yaml); T vs merge_window: vla/spiking/convert.py
+    # target=vla: the VLA agent's keys (conf/agent/vla.yaml); T vs merge_window: vla/spiking/convert.py
+    agent: Agent = None

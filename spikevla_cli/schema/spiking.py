@@ -45,9 +45,8 @@ class SpikeL(Section):
 class AgentSpikeL(SpikeL):
     """``agent.spike_l``: its ``timesteps`` is ``${..timesteps}``, so a bad T is named as ``agent.timesteps``."""
 
-    timesteps: Int = (
-        None  # positive: checked at agent.timesteps (equal to it: vla/spiking/convert.py settings)
-    )
+    # positive: checked at agent.timesteps (equal to it: vla/spiking/convert.py settings)
+    timesteps: Int = None
 
 
 class SpikeV(Section):

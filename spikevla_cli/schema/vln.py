@@ -124,9 +124,8 @@ class Agent(Section):
     modules: list[VlaModule] = None
     timesteps: PosInt = None
     spike_l: AgentSpikeL = None
-    spike_v: SpikeV = (
-        None  # Spike-V ConversionConfig overrides (unknown keys: vla/spiking/convert.py names them)
-    )
+    # Spike-V ConversionConfig overrides (unknown keys: vla/spiking/convert.py names them)
+    spike_v: SpikeV = None
     quant: Quant | None = None
     calibration: VlaCalibration = None
     # agent=blind_prior (metres)

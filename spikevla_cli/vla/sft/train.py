@@ -203,14 +203,13 @@ def resolve_resume(resume: str | Path | None) -> str | None:
 def finished_step(resume: str | None, max_steps: int | None) -> int | None:
     """The step of ``resume`` if it has already reached ``train.max_steps`` (None: there is training left).
 
-    HF Trainer's loop takes one optimizer step past such a checkpoint before it checks ``max_steps``, so a resumed
-    run that should only export would change the weights; :func:`load_finished` is used instead.
+    With ``max_steps`` HF Trainer's loop takes one optimizer step past such a checkpoint before it checks the limit,
+    so a resumed run that should only export would change the weights; :func:`load_finished` is used instead. With
+    ``train.epochs`` there is no such step (the epoch loop is already exhausted), so nothing is needed there.
     """
-    import json
-
     if not resume or max_steps is None:
         return None
-    step = int(json.loads((Path(resume) / "trainer_state.json").read_text())["global_step"])
+    step = _step(Path(resume))
     return step if step >= int(max_steps) else None
 
 
@@ -224,10 +223,8 @@ def load_finished(trainer: Trainer, resume: str) -> None:
 
 def _incomplete(ckpt: Path) -> str | None:
     """Why HF Trainer could not resume from ``ckpt`` (None: it can)."""
-    import json
-
     try:
-        int(json.loads((ckpt / "trainer_state.json").read_text())["global_step"])
+        _step(ckpt)
     except (OSError, ValueError, KeyError, TypeError) as e:
         return f"{ckpt.name}/trainer_state.json is unreadable ({type(e).__name__}: {e})"
     weights = ("model.safetensors", "pytorch_model.bin", "adapter_model.safetensors")
@@ -269,3 +266,10 @@ def training_args(
         ddp_find_unused_parameters=False,
     )
     return TrainingArguments(**kw)
+
+
+def _step(ckpt: Path) -> int:
+    """``global_step`` of a Trainer checkpoint (its ``trainer_state.json``)."""
+    import json
+
+    return int(json.loads((ckpt / "trainer_state.json").read_text())["global_step"])
