@@ -1,5 +1,6 @@
 """SR of two evaluations on the same episodes and McNemar's exact paired p-value (the instruction ablation),
-plus Wilcoxon signed-rank p-values of the per-episode nDTW and NE (behaviour changes without successes).
+plus Wilcoxon signed-rank p-values of the per-episode nDTW and NE (behaviour changes without successes), and of
+``oracle_agreement`` where both files have it.
 
 python scripts/vla_paired_test.py outputs/eval_vla/episodes.jsonl outputs/eval_vla_shuffled/episodes.jsonl
 python scripts/vla_paired_test.py --table "ANN=<ann>/episodes.jsonl" "SpikeVLA T=16=<run>/episodes.jsonl" ...
@@ -25,9 +26,18 @@ COLUMNS = "| row | NE | OS | SR | SPL | nDTW | Mem (MB) | Energy (J/ep) | × ANN
           "FR vision | FR language | same actions | SR p vs ANN | NE p | nDTW p |"  # fmt: skip
 
 
+def _has(path: str, key: str) -> bool:
+    return all(key in r for r in _records(path).values())
+
+
 def paired(a: str, b: str) -> dict[str, float]:
     out = paired_sr_test(read_success(a), read_success(b))
-    for key in ("ndtw", "ne"):
+    # oracle_agreement: only in evaluations written since it was logged (older ones: scripts/vln_agreement.py)
+    for key in (
+        "ndtw",
+        "ne",
+        *(("oracle_agreement",) if _has(a, "oracle_agreement") and _has(b, "oracle_agreement") else ()),
+    ):
         m = paired_metric_test(read_success(a, key), read_success(b, key))
         out.update({f"{key}_a": m["mean_a"], f"{key}_b": m["mean_b"], f"{key}_p_value": m["p_value"]})
     return out

@@ -1,4 +1,5 @@
-"""Non-learning VLN agents: the oracle (shortest-path sensor), VLN-CE's random agent and a forward-only agent.
+"""Non-learning VLN agents: the oracle (shortest-path sensor), a noisy oracle, VLN-CE's random agent and a
+forward-only agent.
 
 Actions: 0 STOP, 1 MOVE_FORWARD, 2 TURN_LEFT, 3 TURN_RIGHT. Each agent is deterministic given its seed and the
 episode id, so a resumed evaluation reproduces the episodes it had not finished.
@@ -30,6 +31,51 @@ class OracleAgent:
                 "(set backend.shortest_path_sensor=true)"
             )
         return int(observations["shortest_path_sensor"])
+
+
+class NoisyOracleAgent(OracleAgent):
+    """The oracle with independent mistakes: how SR falls with a policy's per-step accuracy on this benchmark.
+
+    At each step the oracle's action ``a`` is kept with probability ``1 - error_rate`` and otherwise replaced by a
+    wrong action ``b != a`` drawn from row ``a`` of ``confusion`` (counts; rows: the oracle's action, columns: the
+    action taken, both in STOP/FORWARD/LEFT/RIGHT order; the diagonal is ignored). ``error_rate=null`` uses each
+    row's own error rate, ``1 - C[a, a] / sum(C[a])``. Mistakes are independent across steps and the oracle
+    corrects every one of them at the next step, so for a given accuracy this is an optimistic policy: a learned
+    one errs in runs, in the states its own errors lead to.
+    """
+
+    name = "noisy_oracle"
+
+    def __init__(self, confusion: list[list[float]], error_rate: float | None = None, seed: int = 0):
+        c = np.asarray(confusion, dtype=np.float64)
+        if c.shape != (4, 4) or (c < 0).any():
+            raise SpikevlaError(f"agent.confusion={confusion}: need a 4x4 matrix of non-negative counts")
+        off = c * (1.0 - np.eye(4))
+        if (c.sum(1) <= 0).any():
+            raise SpikevlaError(f"agent.confusion={confusion}: every row needs a non-zero count")
+        if error_rate is None:
+            self.error = 1.0 - np.diag(c) / c.sum(1)
+        elif not 0.0 <= float(error_rate) <= 1.0:
+            raise SpikevlaError(f"agent.error_rate={error_rate}: must lie in [0, 1] (or null)")
+        else:
+            self.error = np.full(4, float(error_rate))
+        n_off = off.sum(1, keepdims=True)
+        if ((n_off[:, 0] <= 0) & (self.error > 0)).any():
+            raise SpikevlaError(
+                f"agent.confusion={confusion}: a row with no off-diagonal count cannot err (agent.error_rate={error_rate})"
+            )
+        self.wrong = np.divide(off, n_off, out=np.zeros_like(off), where=n_off > 0)  # P(b | a, mistake)
+        self.seed = int(seed)
+
+    def reset(self, episode: VLNEpisode) -> None:
+        super().reset(episode)
+        self.rng = np.random.default_rng([self.seed, zlib.crc32(episode.episode_id.encode())])
+
+    def act(self, observations: dict) -> int:
+        a = super().act(observations)
+        if self.rng.random() < self.error[a]:
+            return int(self.rng.choice(4, p=self.wrong[a]))
+        return a
 
 
 class RandomAgent:

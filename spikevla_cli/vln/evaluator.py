@@ -115,8 +115,14 @@ def run_episode(
     m.reset(env.position)
     if frames is not None and "rgb" in obs:
         frames.append(obs["rgb"])
+    agree = sensed = (
+        0  # steps where the backend's shortest-path sensor was observed, and the agent took its action
+    )
     for _ in range(max_steps):
         action = int(agent.act(obs))
+        if "shortest_path_sensor" in obs:
+            sensed += 1
+            agree += action == int(obs["shortest_path_sensor"])
         obs = env.step(action)
         m.update(action, env.position)
         if frames is not None and "rgb" in obs:
@@ -126,6 +132,8 @@ def run_episode(
     rec = {"episode_id": ep.episode_id, "trajectory_id": ep.trajectory_id, "scene_id": ep.scene_id}
     rec.update(m.result())
     rec["reference_locations"] = ep.gt_locations or []
+    if sensed:  # on-policy per-step accuracy: the oracle's action at the states the agent itself visits
+        rec["oracle_agreement"] = agree / sensed
     if hasattr(agent, "episode_energy_j"):
         rec["energy_j"] = float(agent.episode_energy_j())
     if hasattr(agent, "episode_stats"):  # model agents: invalid_actions, vision_calls_per_step

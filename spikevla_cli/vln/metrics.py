@@ -169,6 +169,7 @@ LEGGED_KEYS = {
     "ang_vel_error": "ang_vel_error",
     "invalid_actions": "invalid_actions",  # agent=vla: unparseable answers per episode
     "vision_calls_per_step": "vision_calls_per_step",
+    "oracle_agreement": "oracle_agreement",  # any agent, where the backend has the shortest-path sensor
     # agent=vla energy by module, firing rates of its spiking modules, memory of the model as evaluated
     **{
         k: k

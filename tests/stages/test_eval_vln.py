@@ -95,6 +95,29 @@ def test_done_when_oracle_vs_baselines_on_val_unseen(cli_overrides, tmp_path: Pa
         assert results[b]["ndtw"] < o["ndtw"] - 0.2
 
 
+def test_noisy_oracle_sr_falls_with_its_error_rate_and_agreement_replays(
+    tmp_path: Path, mlflow_uri: str
+) -> None:
+    """agent=noisy_oracle: SR and oracle_agreement fall with agent.error_rate (the full sweep is in docs/vla.md);
+    scripts/vln_agreement.py replays the recorded actions to the same per-episode agreement."""
+    import subprocess
+    import sys
+
+    stats = {}
+    for rate in (0.0, 0.3):
+        run = tmp_path / f"rate{rate}"
+        assert run_cli(["eval", "embedded", "agent=noisy_oracle", f"agent.error_rate={rate}", "backend.render=false",
+                        "eval.plot_episodes=0", "eval.video_episodes=0", "eval.episodes=40", "eval.progress=false",
+                        f"tracking.uri={mlflow_uri}", f"hydra.run.dir={run}"]) == 0  # fmt: skip
+        stats[rate] = json.loads((run / "stats_noisy_oracle_val_unseen.json").read_text())
+    assert stats[0.0]["sr"] == 1.0 and stats[0.0]["oracle_agreement"] == 1.0
+    assert stats[0.3]["sr"] < 0.8 and stats[0.3]["oracle_agreement"] == pytest.approx(0.7, abs=0.05)
+    check = [sys.executable, "scripts/vln_agreement.py", "--check", str(tmp_path / "rate0.3")]
+    out = subprocess.run(check, capture_output=True, text=True, cwd=Path(__file__).parents[2])
+    assert out.returncode == 0, out.stderr
+    assert f"oracle_agreement {stats[0.3]['oracle_agreement']:.4f} over 40 episodes" in out.stdout
+
+
 def test_eval_embedded_legged_cli(cli_overrides, tmp_path: Path, mlflow_uri: str) -> None:
     args = ["eval", "embedded", "backend.mode=legged", "backend.legged.controller=scripted", "agent=oracle",
             "eval.episodes=1", "backend.render=false", "eval.plot_episodes=0", "eval.progress=false", *cli_overrides]  # fmt: skip

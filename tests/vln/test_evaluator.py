@@ -124,3 +124,19 @@ def test_a_damaged_jsonl_or_meta_file_is_a_one_line_error(tiny_bench: Path, tmp_
     meta.write_text("{broken")
     with pytest.raises(SpikevlaError, match=r"meta.json is not valid JSON"):
         evaluate(sim, OracleAgent(), eps, out, progress=False, signature={"agent": "oracle"})
+
+
+def test_oracle_agreement_is_the_share_of_steps_that_took_the_sensors_action(
+    tiny_bench: Path, tmp_path: Path
+) -> None:
+    eps, sim = _setup(tiny_bench)
+    recs, _ = evaluate(sim, OracleAgent(), eps, tmp_path / "o.jsonl", progress=False)
+    assert all(r["oracle_agreement"] == 1.0 for r in recs)
+    recs, _ = evaluate(sim, RandomAgent(seed=1), eps, tmp_path / "r.jsonl", progress=False)
+    for r, ep in zip(recs, eps, strict=True):  # replay the random actions beside the sensor
+        obs, agree = sim.reset(ep), 0
+        for a in r["actions"]:
+            agree += a == obs["shortest_path_sensor"]
+            obs = sim.step(a)
+        assert r["oracle_agreement"] == pytest.approx(agree / len(r["actions"]))
+    assert 0.0 < sum(r["oracle_agreement"] for r in recs) / len(recs) < 1.0
