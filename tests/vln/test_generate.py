@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import gzip
+import json
 import math
 import os
 from pathlib import Path
@@ -109,4 +111,26 @@ def test_committed_benchmark_is_what_the_script_generates(tmp_path: Path) -> Non
     committed = sorted(p.relative_to(COMMITTED) for p in COMMITTED.rglob("*") if p.is_file())
     assert committed == sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*") if p.is_file())
     for rel in committed:
-        assert (tmp_path / rel).read_bytes() == (COMMITTED / rel).read_bytes(), rel
+        new, old = (tmp_path / rel).read_bytes(), (COMMITTED / rel).read_bytes()
+        if new != old and rel.suffix == ".gz":  # the episode files: equal up to the last bit of a float
+            _assert_same(json.loads(gzip.decompress(new)), json.loads(gzip.decompress(old)), str(rel))
+        else:
+            assert new == old, rel
+
+
+def _assert_same(a, b, where: str) -> None:
+    """Equal JSON, floats within 1e-12 relative: on another CPU or numpy build a geodesic's sum can round
+    differently in its last bit (27 of the committed floats did on the 2026-12-18 VM, at most 3.3e-16 relative);
+    on one machine regeneration is byte-identical (test_generation_is_byte_identical)."""
+    if isinstance(a, float) or isinstance(b, float):
+        assert math.isclose(a, b, rel_tol=1e-12, abs_tol=1e-12), (where, a, b)
+    elif isinstance(a, dict):
+        assert isinstance(b, dict) and a.keys() == b.keys(), where
+        for k in a:
+            _assert_same(a[k], b[k], f"{where}.{k}")
+    elif isinstance(a, list):
+        assert isinstance(b, list) and len(a) == len(b), where
+        for i, (x, y) in enumerate(zip(a, b, strict=True)):
+            _assert_same(x, y, f"{where}[{i}]")
+    else:
+        assert a == b, (where, a, b)

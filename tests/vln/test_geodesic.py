@@ -127,3 +127,17 @@ def test_generated_house_geodesics_are_bracketed_within_half_a_percent() -> None
         path = g.path(a, b)
         assert np.linalg.norm(np.diff(path, axis=0), axis=1).sum() == pytest.approx(d, rel=1e-9)
         assert g.geo.segments_clear(path[:-1], path[1:], 0.1).all()  # the path itself is collision-free
+
+
+def test_a_point_millimetres_from_a_grown_obstacle_still_has_its_geodesic() -> None:
+    """Regression: a random walk on val_unseen ended 4.7 mm outside the grown obstacles, where the only visible
+    node is a polygonised-corner vertex the point is not tangent to; the tangency pruning alone gave inf (NE
+    missing). The fallback to every visible node gives the bracketed exact value."""
+    house = House.load("data/vln/embedded/scenes/embedded/house_1001/house_1001.json")
+    g, lower = VisGraph(house, 0.1), VisGraph(house, 0.1, arc_segments=16, inscribed=True)
+    a, goal = np.array([8.02981095, 18.37537101]), np.array([10.17434689, 0.96298078])  # episode 21001008
+    assert g.geo.clearance(a[None])[0] == pytest.approx(0.1047, abs=1e-4)
+    d, lo = g.geodesic(a, goal), lower.geodesic(a, goal)
+    assert math.isfinite(d) and lo - 1e-6 <= d <= lo * 1.005
+    path = g.path(a, goal)
+    assert np.linalg.norm(np.diff(path, axis=0), axis=1).sum() == pytest.approx(d, rel=1e-9)

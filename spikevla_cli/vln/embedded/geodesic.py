@@ -234,18 +234,23 @@ class VisGraph:
         D, _ = self.field(goal)
         n = len(self.nodes)
         targets = np.vstack([self.nodes, goal[None]])
-        val = np.linalg.norm(targets - a, axis=1) + np.append(D, 0.0)
+        full = np.linalg.norm(targets - a, axis=1) + np.append(D, 0.0)
+        val = full.copy()
         val[:n][~self._tangent(np.arange(n), a[None])] = np.inf
-        order = np.argsort(val, kind="stable")
-        order = order[np.isfinite(val[order])]
-        s, step = 0, 24
-        while s < len(order):  # growing chunks: the answer is usually among the first few candidates
-            chunk = order[s : s + step]
-            s, step = s + step, step * 3
-            vis = self._visible_from(a, targets[chunk])
-            if vis.any():
-                v = int(chunk[np.argmax(vis)])
-                return float(val[v]), (-1 if v == n else v)
+        # The tangency filter only prunes: the first hop of a shortest path is tangent at a true rounded corner,
+        # but a point within millimetres of a grown obstacle can see only the polygonised corner's vertices it
+        # is not tangent to. Then every visible node is a candidate again (exact, just slower), instead of inf.
+        for cand in (val, full):
+            order = np.argsort(cand, kind="stable")
+            order = order[np.isfinite(cand[order])]
+            s, step = 0, 24
+            while s < len(order):  # growing chunks: the answer is usually among the first few candidates
+                chunk = order[s : s + step]
+                s, step = s + step, step * 3
+                vis = self._visible_from(a, targets[chunk])
+                if vis.any():
+                    v = int(chunk[np.argmax(vis)])
+                    return float(cand[v]), (-1 if v == n else v)
         return math.inf, -2
 
     def geodesic(self, a: np.ndarray, goal: np.ndarray) -> float:
