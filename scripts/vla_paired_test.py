@@ -32,12 +32,11 @@ def _has(path: str, key: str) -> bool:
 
 def paired(a: str, b: str) -> dict[str, float]:
     out = paired_sr_test(read_success(a), read_success(b))
+    keys = ["ndtw", "ne"]
     # oracle_agreement: only in evaluations written since it was logged (older ones: scripts/vln_agreement.py)
-    for key in (
-        "ndtw",
-        "ne",
-        *(("oracle_agreement",) if _has(a, "oracle_agreement") and _has(b, "oracle_agreement") else ()),
-    ):
+    if _has(a, "oracle_agreement") and _has(b, "oracle_agreement"):
+        keys.append("oracle_agreement")
+    for key in keys:
         m = paired_metric_test(read_success(a, key), read_success(b, key))
         out.update({f"{key}_a": m["mean_a"], f"{key}_b": m["mean_b"], f"{key}_p_value": m["p_value"]})
     return out

@@ -115,9 +115,8 @@ def run_episode(
     m.reset(env.position)
     if frames is not None and "rgb" in obs:
         frames.append(obs["rgb"])
-    agree = sensed = (
-        0  # steps where the backend's shortest-path sensor was observed, and the agent took its action
-    )
+    # steps where the backend's shortest-path sensor was observed, and those where the agent took its action
+    agree = sensed = 0
     for _ in range(max_steps):
         action = int(agent.act(obs))
         if "shortest_path_sensor" in obs:

@@ -1,4 +1,5 @@
-"""Baseline agents: VLN-CE random-agent probabilities, determinism per episode, forward-then-stop, oracle, noisy oracle."""
+"""Baseline agents: VLN-CE random-agent probabilities, determinism per episode, forward-then-stop, the oracle
+and the noisy oracle."""
 
 from __future__ import annotations
 
@@ -91,8 +92,7 @@ def test_noisy_oracle_refuses_bad_confusions() -> None:
     with pytest.raises(SpikevlaError, match="agent.error_rate=1.5"):
         NoisyOracleAgent(CONF, error_rate=1.5)
     perfect_stop = [[20, 0, 0, 0]] + CONF[1:]
-    assert (
-        NoisyOracleAgent(perfect_stop).error[0] == 0.0
-    )  # a diagonal-only row is fine when it cannot err ...
+    # a diagonal-only row is fine when it cannot err, but not when every row must
+    assert NoisyOracleAgent(perfect_stop).error[0] == 0.0
     with pytest.raises(SpikevlaError, match="cannot err"):
-        NoisyOracleAgent(perfect_stop, error_rate=0.1)  # ... but not when every row must
+        NoisyOracleAgent(perfect_stop, error_rate=0.1)
