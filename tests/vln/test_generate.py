@@ -99,7 +99,9 @@ def test_every_named_landmark_is_visible_from_the_reference_path() -> None:
         a, n = mention_visibility(sim.load_scene(e.scene_id), e, sim.cfg.sensor_height)
         ok, total = ok + a, total + n
     sim.close()
-    assert total > len(eps) and ok == total
+    # v3 names a piece of furniture in 134 of its 220 episodes (rooms carry most instructions; README audit table);
+    # the bound was "more than one per episode" before v3 and had failed on the committed v3 data since it landed
+    assert total > len(eps) // 2 and ok == total
 
 
 @pytest.mark.slow
