@@ -21,6 +21,7 @@ ground-truth ``locations``/``actions`` are the shortest-path follower run throug
 from __future__ import annotations
 
 import math
+import multiprocessing as mp
 from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
@@ -280,7 +281,9 @@ def generate(out_dir: str | Path, spec: EmbeddedSpec | None = None, splits: Sequ
     for split in splits:
         jobs = [(scenes_dir, split, h, n, spec) for h, n in split_plan(split, spec, episodes)]
         if workers > 1:
-            with ProcessPoolExecutor(workers) as pool:
+            # spawn, not fork: a forked child of a process that holds an OSMesa/llvmpipe context (a test session
+            # that rendered before) deadlocks, as the SFT cache's render workers would (vla/sft/cache.py)
+            with ProcessPoolExecutor(workers, mp_context=mp.get_context("spawn")) as pool:
                 results = list(pool.map(house_episodes, jobs))
         else:
             results = [house_episodes(j) for j in jobs]
