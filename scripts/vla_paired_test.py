@@ -20,24 +20,21 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from spikevla_cli.errors import SpikevlaError  # noqa: E402
-from spikevla_cli.vla.evaluate.stats import paired_metric_test, paired_sr_test, read_success  # noqa: E402
+from spikevla_cli.vla.evaluate.stats import paired_metric_test, paired_sr_test  # noqa: E402
 
 COLUMNS = "| row | NE | OS | SR | SPL | nDTW | Mem (MB) | Energy (J/ep) | × ANN | J/step × ANN | ACE (1e9/ep) | " \
           "FR vision | FR language | same actions | SR p vs ANN | NE p | nDTW p |"  # fmt: skip
 
 
-def _has(path: str, key: str) -> bool:
-    return all(key in r for r in _records(path).values())
-
-
 def paired(a: str, b: str) -> dict[str, float]:
-    out = paired_sr_test(read_success(a), read_success(b))
+    ra, rb = _records(a), _records(b)  # each file read once, for every test
+    out = paired_sr_test(*({e: float(r["success"]) for e, r in x.items()} for x in (ra, rb)))
     keys = ["ndtw", "ne"]
     # oracle_agreement: only in evaluations written since it was logged (older ones: scripts/vln_agreement.py)
-    if _has(a, "oracle_agreement") and _has(b, "oracle_agreement"):
+    if all("oracle_agreement" in r for r in (*ra.values(), *rb.values())):
         keys.append("oracle_agreement")
     for key in keys:
-        m = paired_metric_test(read_success(a, key), read_success(b, key))
+        m = paired_metric_test(*({e: float(r[key]) for e, r in x.items()} for x in (ra, rb)))
         out.update({f"{key}_a": m["mean_a"], f"{key}_b": m["mean_b"], f"{key}_p_value": m["p_value"]})
     return out
 

@@ -235,12 +235,14 @@ class VisGraph:
         n = len(self.nodes)
         targets = np.vstack([self.nodes, goal[None]])
         full = np.linalg.norm(targets - a, axis=1) + np.append(D, 0.0)
-        val = full.copy()
-        val[:n][~self._tangent(np.arange(n), a[None])] = np.inf
+        tangent = np.append(
+            self._tangent(np.arange(n), a[None]), True
+        )  # the goal itself is always a candidate
         # The tangency filter only prunes: the first hop of a shortest path is tangent at a true rounded corner,
         # but a point within millimetres of a grown obstacle can see only the polygonised corner's vertices it
-        # is not tangent to. Then every visible node is a candidate again (exact, just slower), instead of inf.
-        for cand in (val, full):
+        # is not tangent to. Then the nodes it pruned are tried too (exact, just slower), instead of inf; the
+        # tangent ones were all seen to be hidden already.
+        for cand in (np.where(tangent, full, np.inf), np.where(tangent, np.inf, full)):
             order = np.argsort(cand, kind="stable")
             order = order[np.isfinite(cand[order])]
             s, step = 0, 24
